@@ -1,0 +1,167 @@
+"""The paper's genetic algorithm as an ask/tell object: any evaluator fits between.
+
+::
+
+    ga = GeneticAlgorithm(GAConfig(), seed=1)
+    for _ in range(20):
+        genomes = ga.ask()                 # the genomes that need a fitness
+        ga.tell(evaluator.evaluate(genomes))
+    ga.best_genome, ga.best_fitness
+
+One generation (``ask`` after a ``tell``): the evaluated population, sorted best
+first, gives its ``elites`` unchanged -- with their fitness, so they are not
+simulated again (the simulator is deterministic: same result, less work) --
+then ``pairs`` crossovers of parents drawn by ``selection``, each child mutated,
+then random immigrants up to the population size. The first ``ask`` draws the
+whole population at random.
+
+NaN and inf fitness rank as the worst (kept as given in ``fitness``, counted in
+the history's ``nonfinite``); the history's best and mean use finite values only.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .config import GAConfig
+from .operators import random_genomes, ranking_key
+
+
+def _finite_or_none(value) -> float | None:
+    value = float(value)
+    return value if np.isfinite(value) else None
+
+
+def generation_record(generation: int, fitness: np.ndarray, evaluations: int, best_genome) -> dict:
+    """One history entry (plain JSON): best, mean and worst over finite fitness."""
+    finite = fitness[np.isfinite(fitness)]
+    return {
+        "generation": generation,
+        "best_fitness": _finite_or_none(finite.max()) if finite.size else None,
+        "mean_fitness": _finite_or_none(finite.mean()) if finite.size else None,
+        "worst_fitness": _finite_or_none(finite.min()) if finite.size else None,
+        "evaluations": int(evaluations),
+        "nonfinite": int(fitness.size - finite.size),
+        "best_genome": [float(g) for g in best_genome],
+    }
+
+
+class GeneticAlgorithm:
+    """Ask/tell core of the paper's GA. All randomness comes from one seeded generator.
+
+    Attributes after a ``tell``: ``population`` (n, 26) sorted best first,
+    ``fitness`` (n,), ``generation`` (how many generations were evaluated),
+    ``history`` (one ``generation_record`` per generation).
+    """
+
+    def __init__(self, config: GAConfig | None = None, seed=None):
+        self.config = config if config is not None else GAConfig()
+        self.rng = np.random.default_rng(seed)
+        self.generation = 0
+        self.population: np.ndarray | None = None
+        self.fitness: np.ndarray | None = None
+        self.history: list[dict] = []
+        self._pending = None  # (genomes, fitness with NaN where unknown, mask of the unknown)
+
+    # -- the loop ---------------------------------------------------------------------
+    def ask(self) -> np.ndarray:
+        """The genomes (k, 26) whose fitness ``tell`` expects next, in that order.
+
+        Asking twice without telling returns the same genomes.
+        """
+        if self._pending is None:
+            self._pending = self._initial() if self.population is None else self._next_generation()
+        genomes, _, unknown = self._pending
+        return genomes[unknown].copy()
+
+    def tell(self, fitness) -> dict:
+        """Give the fitness of the genomes from ``ask``; returns the generation's history entry."""
+        if self._pending is None:
+            raise RuntimeError("tell() before ask(): ask for the genomes to evaluate first")
+        genomes, known, unknown = self._pending
+        fitness = np.asarray(fitness, dtype=float).reshape(-1)
+        if fitness.size != unknown.sum():
+            raise ValueError(f"tell() needs {int(unknown.sum())} fitness values (one per asked genome), "
+                             f"got {fitness.size}")
+        full = known.copy()
+        full[unknown] = fitness
+        order = np.argsort(-ranking_key(full), kind="stable")
+        self.population, self.fitness = genomes[order], full[order]
+        self._pending = None
+        record = generation_record(self.generation, self.fitness, fitness.size, self.population[0])
+        self.history.append(record)
+        self.generation += 1
+        return record
+
+    # -- results ------------------------------------------------------------------------
+    @property
+    def best_genome(self) -> np.ndarray:
+        self._require_evaluated()
+        return self.population[0].copy()
+
+    @property
+    def best_fitness(self) -> float:
+        self._require_evaluated()
+        return float(self.fitness[0])
+
+    def _require_evaluated(self):
+        if self.population is None:
+            raise RuntimeError("no generation has been evaluated yet: ask() and tell() first")
+
+    # -- one generation ---------------------------------------------------------------------
+    def _initial(self):
+        n = self.config.population
+        genomes = random_genomes(self.rng, self.config.bounds, n)
+        return genomes, np.full(n, np.nan), np.ones(n, dtype=bool)
+
+    def _next_generation(self):
+        cfg, rng = self.config, self.rng
+        n_elites, n_children = cfg.n_elites, cfg.n_children
+        children = []
+        if n_children:
+            pairs = cfg.select_fn(rng, self.fitness, (n_children + 1) // 2)
+            for i, j in pairs:
+                for child in cfg.crossover_fn(rng, self.population[i], self.population[j]):
+                    if len(children) < n_children:
+                        children.append(cfg.mutation_fn(rng, child, cfg.bounds, cfg.mutation_rate))
+        immigrants = random_genomes(rng, cfg.bounds, cfg.n_immigrants)
+        genomes = np.concatenate([self.population[:n_elites], np.reshape(children, (-1, self.population.shape[1])),
+                                  immigrants])
+        known = np.full(cfg.population, np.nan)
+        known[:n_elites] = self.fitness[:n_elites]
+        unknown = np.arange(cfg.population) >= n_elites
+        return genomes, known, unknown
+
+    # -- state, for checkpoints ---------------------------------------------------------------
+    def state_dict(self) -> dict:
+        """Plain-JSON state after a ``tell`` (population, fitness, RNG state, history)."""
+        if self._pending is not None:
+            raise RuntimeError("the state is saved between tell() and the next ask(), not in the middle")
+        return {
+            "generation": self.generation,
+            "population": None if self.population is None else self.population.tolist(),
+            "fitness": None if self.fitness is None else [_finite_or_none(f) for f in self.fitness],
+            "rng": self.rng.bit_generator.state,
+            "history": self.history,
+        }
+
+    def load_state(self, state: dict) -> None:
+        """Inverse of ``state_dict`` (a missing fitness, JSON null, comes back as NaN)."""
+        self.generation = int(state["generation"])
+        if state["population"] is None:
+            self.population = self.fitness = None
+        else:
+            self.population = np.array(state["population"], dtype=float)
+            self.fitness = np.array([np.nan if f is None else f for f in state["fitness"]], dtype=float)
+        rng_state = state["rng"]
+        bit_generator = getattr(np.random, rng_state["bit_generator"])()
+        bit_generator.state = rng_state
+        self.rng = np.random.Generator(bit_generator)
+        self.history = [dict(r) for r in state["history"]]
+        self._pending = None
+
+    @classmethod
+    def from_state(cls, config: GAConfig, state: dict) -> "GeneticAlgorithm":
+        ga = cls(config)
+        ga.load_state(state)
+        return ga

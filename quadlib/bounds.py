@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .gait import GENE_NAMES, N_GENES, N_JOINTS, Gait, GaitError, as_gait, describe_gene
+from .gait import GENE_NAMES, N_GENES, N_JOINTS, Gait, GaitError, as_gait
 
 PAPER_FORCE_MAX = 5.0  # N*m
 PAPER_ANGLE_MAX = 25.0  # deg, for both max_angle and offset
@@ -29,13 +29,10 @@ class Violation:
     value: float
     low: float
     high: float
-
-    @property
-    def name(self) -> str:
-        return GENE_NAMES[self.index]
+    name: str
 
     def __str__(self) -> str:
-        return f"{describe_gene(self.index)} = {self.value:.6g} is outside [{self.low:.6g}, {self.high:.6g}]"
+        return f"gene {self.index} ({self.name}) = {self.value:.6g} is outside [{self.low:.6g}, {self.high:.6g}]"
 
 
 class GeneBounds:
@@ -45,22 +42,33 @@ class GeneBounds:
     ``check`` and ``clip`` use the closed interval.
     """
 
-    def __init__(self, low, high):
+    def __init__(self, low, high, names=None):
+        """``names`` (one per gene) lets a genome carry more than the gait's 26 genes,
+        e.g. body genes for co-evolution; by default the genes are the gait's."""
+        self.names = tuple(GENE_NAMES if names is None else names)
+        n = len(self.names)
         low = np.asarray(low, dtype=float).reshape(-1)
         high = np.asarray(high, dtype=float).reshape(-1)
         for label, arr in (("low", low), ("high", high)):
-            if arr.size != N_GENES:
-                raise GaitError(f"bounds.{label} needs {N_GENES} values, got {arr.size}")
+            if arr.size != n:
+                raise GaitError(f"bounds.{label} needs {n} values, got {arr.size}")
             bad = np.flatnonzero(~np.isfinite(arr))
             if bad.size:
-                raise GaitError(f"bounds.{label} of {describe_gene(int(bad[0]))} is not finite")
+                raise GaitError(f"bounds.{label} of {self.describe(int(bad[0]))} is not finite")
         inverted = np.flatnonzero(low > high)
         if inverted.size:
             i = int(inverted[0])
-            raise GaitError(f"bounds of {describe_gene(i)}: low {low[i]} is above high {high[i]}")
+            raise GaitError(f"bounds of {self.describe(i)}: low {low[i]} is above high {high[i]}")
         low.setflags(write=False)
         high.setflags(write=False)
         self.low, self.high = low, high
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+    def describe(self, index: int) -> str:
+        """``'gene 4 (LH-prox.phase)'``."""
+        return f"gene {index} ({self.names[index]})"
 
     @classmethod
     def paper(cls, frequency: float = PAPER_FREQUENCY, force_max: float = PAPER_FORCE_MAX,
@@ -83,17 +91,26 @@ class GeneBounds:
         """Boolean mask of the genes that cannot vary (zero-width bounds)."""
         return self.width == 0
 
-    def violations(self, gait) -> list[Violation]:
-        genes = as_gait(gait).genes
+    def _genes(self, genome) -> np.ndarray:
+        if len(self) == N_GENES:
+            return as_gait(genome).genes
+        genes = np.asarray(genome, dtype=float).reshape(-1)
+        if genes.size != len(self):
+            raise GaitError(f"a genome for these bounds has {len(self)} genes, got {genes.size}")
+        return genes
+
+    def violations(self, genome) -> list[Violation]:
+        genes = self._genes(genome)
         out = np.flatnonzero((genes < self.low) | (genes > self.high))
-        return [Violation(int(i), float(genes[i]), float(self.low[i]), float(self.high[i])) for i in out]
+        return [Violation(int(i), float(genes[i]), float(self.low[i]), float(self.high[i]), self.names[i])
+                for i in out]
 
     def contains(self, gait) -> bool:
         return not self.violations(gait)
 
-    def check(self, gait) -> Gait:
+    def check(self, gait):
         """Return the gait if it is within bounds, else raise naming every gene outside."""
-        gait = as_gait(gait)
+        gait = as_gait(gait) if len(self) == N_GENES else self._genes(gait)
         bad = self.violations(gait)
         if bad:
             listed = "; ".join(map(str, bad[:5])) + (f"; and {len(bad) - 5} more" if len(bad) > 5 else "")
@@ -101,24 +118,30 @@ class GeneBounds:
         return gait
 
     def clip(self, gait) -> Gait:
+        """A copy inside the bounds (a Gait for the gait's 26 genes, else an array)."""
+        if len(self) != N_GENES:
+            return np.clip(self._genes(gait), self.low, self.high)
         gait = as_gait(gait)
         return Gait(np.clip(gait.genes, self.low, self.high), name=gait.name)
 
     def sample(self, rng: np.random.Generator, n: int | None = None) -> np.ndarray:
-        """Uniform genes in [low, high) (fixed genes take their value): shape (26,) or (n, 26)."""
-        shape = (N_GENES,) if n is None else (int(n), N_GENES)
+        """Uniform genes in [low, high) (fixed genes take their value): shape (genes,) or (n, genes)."""
+        shape = (len(self),) if n is None else (int(n), len(self))
         return self.low + rng.random(shape) * self.width
 
     def to_dict(self) -> dict:
-        return {"low": self.low.tolist(), "high": self.high.tolist()}
+        data = {"low": self.low.tolist(), "high": self.high.tolist()}
+        if self.names != GENE_NAMES:
+            data["names"] = list(self.names)
+        return data
 
     @classmethod
     def from_dict(cls, data) -> "GeneBounds":
-        return cls(data["low"], data["high"])
+        return cls(data["low"], data["high"], names=data.get("names"))
 
     def __eq__(self, other) -> bool:
-        return (isinstance(other, GeneBounds) and np.array_equal(self.low, other.low)
-                and np.array_equal(self.high, other.high))
+        return (isinstance(other, GeneBounds) and self.names == other.names
+                and np.array_equal(self.low, other.low) and np.array_equal(self.high, other.high))
 
     def __repr__(self) -> str:
         return f"GeneBounds(frequency={self.low[0]:.4g}..{self.high[0]:.4g}, force<={self.high[1]:.4g}, ...)"

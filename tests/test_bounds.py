@@ -46,3 +46,13 @@ def test_inverted_or_short_bounds_are_refused():
 def test_bounds_round_trip_through_a_dict():
     b = GeneBounds.paper(frequency=0.08)
     assert GeneBounds.from_dict(b.to_dict()) == b
+
+
+def test_bounds_can_carry_extra_named_genes_for_co_evolution():
+    base = GeneBounds.paper()
+    b = GeneBounds(np.r_[base.low, 0.5], np.r_[base.high, 2.0], names=base.names + ("body.leg_scale",))
+    assert len(b) == 27 and b.sample(np.random.default_rng(0)).shape == (27,)
+    genome = np.r_[load_gait("trot").genes, 3.0]
+    with pytest.raises(GaitError, match=r"gene 26 \(body.leg_scale\) = 3 is outside \[0.5, 2\]"):
+        b.check(genome)
+    assert GeneBounds.from_dict(b.to_dict()) == b

@@ -20,6 +20,7 @@ import numpy as np
 from .gait import JOINT_NAMES, LEGS, GaitError, as_gait, hz
 
 SEGMENTS = ("prox", "dist")  # the hip joint (torso-proximal) and the knee joint (proximal-distal)
+SEGMENT_NAMES = {"prox": "hips", "dist": "knees"}
 SEGMENT_LABELS = {"prox": "hips (proximal joints)", "dist": "knees (distal joints)"}
 # One colour per leg, the same in every plot (matplotlib's default cycle, in leg order).
 LEG_COLORS = dict(zip(LEGS, ("tab:blue", "tab:orange", "tab:green", "tab:red")))
@@ -53,13 +54,8 @@ def segment_joints(segment: str) -> list[str]:
     return [f"{leg}-{segment}" for leg in LEGS]
 
 
-def _joint_index(name: str) -> int:
-    if name not in JOINT_NAMES:
-        raise GaitError(f"unknown joint {name!r}; joints are {list(JOINT_NAMES)}")
-    return JOINT_NAMES.index(name)
-
-
-def plot_joint_targets(gait, joints=None, cycles: float = 2.0, ax=None, n_points: int = 400):
+def plot_joint_targets(gait, joints=None, cycles: float = 2.0, ax=None, legend: bool = True,
+                       n_points: int = 400):
     """Target angle (deg) of each joint against time, over ``cycles`` periods.
 
     ``joints``: joint names (default all 8), or ``"prox"`` / ``"dist"`` for the four
@@ -72,19 +68,22 @@ def plot_joint_targets(gait, joints=None, cycles: float = 2.0, ax=None, n_points
         title += f", {SEGMENT_LABELS.get(joints, joints)}"
         joints = segment_joints(joints)
     joints = list(JOINT_NAMES if joints is None else joints)
-    indices = [_joint_index(name) for name in joints]
+    for name in joints:
+        gait.joint(name)  # names an unknown joint
     t = np.linspace(0.0, cycles * period_steps(gait.frequency), n_points)
     angles = np.degrees(gait.targets(t))
     if ax is None:
         _, ax = plt.subplots(figsize=(7, 3))
-    for name, j in zip(joints, indices):
+    for name in joints:
         leg, segment = name.split("-")
+        j = JOINT_NAMES.index(name)
         ax.plot(t, angles[:, j], color=LEG_COLORS[leg], linestyle="-" if segment == "prox" else "--",
                 label=name)
     ax.set_xlabel("steps since control started (240 steps = 1 s)")
     ax.set_ylabel("target angle (deg)")
     ax.set_title(title, fontsize="medium")
-    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
+    if legend:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
     ax.grid(alpha=0.3)
     return ax
 
@@ -98,25 +97,28 @@ def plot_phase_clock(gait, segment: str = "prox", ax=None):
     hands are half a cycle apart. ``ax`` must be polar. Returns the Axes.
     """
     gait = as_gait(gait)
-    names = segment_joints(segment)
+    joints = dict(zip(LEGS, (gait.joint(name) for name in segment_joints(segment))))
     if ax is None:
         _, ax = plt.subplots(figsize=(3.2, 3.2), subplot_kw={"projection": "polar"})
     elif ax.name != "polar":
         raise ValueError("plot_phase_clock needs a polar Axes: plt.subplots(subplot_kw={'projection': 'polar'})")
     ax.set_theta_zero_location("N")
     ax.set_theta_direction(-1)
-    r_max = 0.0
-    for name in names:
-        amplitude, _, phase = gait.triplets[_joint_index(name)]
-        leg = name.split("-")[0]
+    hands = {}  # (phase, amplitude) -> legs: legs whose hands coincide share one label
+    for leg, joint in joints.items():
+        # a negative amplitude is the same sinusoid half a cycle on
+        phase = joint.phase + (180.0 if joint.max_angle < 0 else 0.0)
+        amplitude = abs(joint.max_angle)
         theta = math.radians(phase)
         ax.plot([theta, theta], [0.0, amplitude], color=LEG_COLORS[leg], linewidth=2.5, marker="o",
                 markevery=[1], label=f"{leg} {phase:.0f} deg")
-        ax.annotate(leg, (theta, amplitude), textcoords="offset points", xytext=(4, 4),
-                    color=LEG_COLORS[leg], fontweight="bold")
-        r_max = max(r_max, amplitude)
+        hands.setdefault((round(phase % 360, 1), round(amplitude, 1)), []).append(leg)
+    for (phase, amplitude), legs in hands.items():
+        ax.annotate(" ".join(legs), (math.radians(phase), amplitude), textcoords="offset points",
+                    xytext=(4, 4), color=LEG_COLORS[legs[-1]], fontweight="bold")
+    r_max = max(amplitude for _, amplitude in hands)
     ax.set_rlim(0, 1.2 * r_max if r_max > 0 else 1.0)
-    ax.set_title(f"{gait_title(gait)}, {SEGMENT_LABELS[segment].split()[0]}:\nphase (deg) and amplitude",
+    ax.set_title(f"{gait_title(gait)}, {SEGMENT_NAMES[segment]}:\nphase (deg) and amplitude",
                  fontsize="medium")
     ax.tick_params(labelsize="small")
     return ax
@@ -141,6 +143,23 @@ def phase_differences(gait, segment: str = "prox") -> dict[str, float]:
     at: read a phase only for a joint that moves.
     """
     gait = as_gait(gait)
-    phases = dict(zip(LEGS, (gait.phase[_joint_index(name)] for name in segment_joints(segment))))
+    phases = {leg: gait.joint(name).phase for leg, name in zip(LEGS, segment_joints(segment))}
     return {f"{a}-{b}": float((phases[b] - phases[a] + 180.0) % 360.0 - 180.0)
             for pairs in LEG_PAIRS.values() for a, b in pairs}
+
+
+def phase_report(gait) -> str:
+    """A text table of ``phase_differences`` for hips and knees, with each joint's amplitude."""
+    gait = as_gait(gait)
+    diffs = {segment: phase_differences(gait, segment) for segment in SEGMENTS}
+    lines = [f"{gait_title(gait)}: phase of the second leg minus the first (deg, -180..180;"
+             " 0 = together, +/-180 = opposite)",
+             f"{'':22}{'hips':>6}{'knees':>7}"]
+    for kind, pairs in LEG_PAIRS.items():
+        for i, (a, b) in enumerate(pairs):
+            key = f"{a}-{b}"
+            lines.append(f"{kind if i == 0 else '':12}{key:10}{diffs['prox'][key]:6.0f}{diffs['dist'][key]:7.0f}")
+    for segment in SEGMENTS:
+        amplitudes = "  ".join(f"{leg} {gait.joint(f'{leg}-{segment}').max_angle:4.1f}" for leg in LEGS)
+        lines.append(f"amplitude of the {SEGMENT_NAMES[segment]:5} (deg): {amplitudes}")
+    return "\n".join(lines)

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from quadlib import JOINT_NAMES, GaitError, load_gait
-from quadlib.plots import (LEG_COLORS, period_steps, phase_differences, plot_gait, plot_joint_targets,
-                           plot_phase_clock)
+from quadlib.plots import (LEG_COLORS, period_steps, phase_differences, phase_report, plot_gait,
+                           plot_joint_targets, plot_phase_clock)
 
 
 @pytest.fixture(autouse=True)
@@ -79,3 +79,20 @@ def test_phase_differences_wrap_to_half_a_turn():
 def test_a_period_needs_a_positive_frequency():
     with pytest.raises(GaitError, match="frequency must be positive"):
         period_steps(0.0)
+
+
+def test_the_phase_report_lists_every_pair_for_hips_and_knees():
+    report = phase_report("trot").splitlines()
+    pair_rows = [line for line in report if line[12:17] in {"LH-LF", "RH-RF", "LH-RF", "LF-RH", "LH-RH", "LF-RF"}]
+    assert len(pair_rows) == 6
+    lh_rf = next(line for line in pair_rows if "LH-RF" in line).split()
+    diffs = phase_differences("trot", "prox")["LH-RF"], phase_differences("trot", "dist")["LH-RF"]
+    assert [int(v) for v in lh_rf[-2:]] == [round(d) for d in diffs]
+    assert any(line.startswith("amplitude of the hips") for line in report)
+
+
+def test_the_clock_draws_a_negative_amplitude_half_a_cycle_on():
+    gait = load_gait("boogie").with_joint("LH-prox", max_angle=-20, phase=30)
+    theta, r = plot_phase_clock(gait).lines[0].get_data()
+    np.testing.assert_allclose(theta, [math.radians(210)] * 2)
+    np.testing.assert_allclose(r, [0.0, 20.0])

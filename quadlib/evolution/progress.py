@@ -2,7 +2,9 @@
 
 A line reads::
 
-    gen   3/20  best   2.418  mean   0.307  28 evals  13.1 evals/s  ETA 0:00:36
+    gen  3 ( 4/20)  best    2.418  mean   0.3071  28 evals  13.1 evals/s  ETA 0:00:36
+
+(``gen`` is the history's 0-based generation, then how many of the run's are done.)
 
 ``ETA`` is the generations left times the mean wall time of the generations
 run so far in this session. A callback is called after each generation as
@@ -25,7 +27,8 @@ def format_line(record: dict, generations: int) -> str:
     eta = datetime.timedelta(seconds=round(record["eta_s"])) if record.get("eta_s") is not None else "?"
     nonfinite = f"  {record['nonfinite']} non-finite" if record.get("nonfinite") else ""
     width = len(str(generations))
-    return (f"gen {record['generation'] + 1:>{width}}/{generations}  best {_fmt(record['best_fitness'])}  "
+    g = record["generation"]
+    return (f"gen {g:>{width}} ({g + 1:>{width}}/{generations})  best {_fmt(record['best_fitness'])}  "
             f"mean {_fmt(record['mean_fitness'])}  {record['evaluations']} evals  "
             f"{record['evals_per_s']:.1f} evals/s  ETA {eta}{nonfinite}")
 

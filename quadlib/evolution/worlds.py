@@ -162,9 +162,15 @@ class SphereWorld:
 
 
 class CrashWorld(SphereWorld):
-    """A toy world whose process dies (``os._exit``) on a force above 4.5 N*m: to see a failed run."""
+    """A toy world whose process dies (``os._exit``) at its ``after + 1``-th evaluation: to see a failed run."""
+
+    def __init__(self, morphology=None, after: int = 0):
+        super().__init__(morphology)
+        self.after = int(after)
+        self.evaluations = 0
 
     def final_position(self, gait, steps: int = DEFAULT_STEPS) -> np.ndarray:
-        if np.asarray(gait, dtype=float)[1] > 4.5:
+        if self.evaluations >= self.after:
             os._exit(17)
+        self.evaluations += 1
         return super().final_position(gait, steps)

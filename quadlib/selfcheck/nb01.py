@@ -86,18 +86,26 @@ def _check_scalar(report, fn, params) -> bool:
                          f"for one time t = 10 it should return one finite number, got {values!r}.")
 
 
+def _one_time_at_a_time(fn, params) -> np.ndarray:
+    return np.array([float(np.asarray(fn(float(t), *params), dtype=float)) for t in T])
+
+
 def _evaluate(fn, params):
-    """The student's targets over T: vectorised if it can, else one t at a time, and a problem if any."""
+    """The student's targets over T, and a problem if it cannot take an array of t.
+
+    A function that cannot is then called one t at a time, so that its values
+    are still checked and the student hears of all the mistakes at once.
+    """
     try:
         values, problem = _as_values(fn(T.copy(), *params), f"for an array of {T.size} times, your function")
     except Exception as exc:  # scalar-only code (math.sin, `if t > ...`) fails on arrays
         problem = (f"your function does not accept arrays of t ({type(exc).__name__}: {exc}). "
                    "Use numpy: np.sin works on a whole array at once, math.sin takes one number.")
-        return np.array([float(np.asarray(fn(float(t), *params), dtype=float)) for t in T]), problem
-    if problem is None and values.shape != T.shape:
-        problem = (f"your function does not accept arrays of t: for {T.size} times it returned shape "
-                   f"{values.shape}; it should return one target per time, shape {T.shape}.")
-        values = np.array([float(np.asarray(fn(float(t), *params), dtype=float)) for t in T])
+        return _one_time_at_a_time(fn, params), problem
+    if values is None or values.shape != T.shape:
+        problem = problem or (f"your function does not accept arrays of t: for {T.size} times it returned shape "
+                              f"{values.shape}; it should return one target per time, shape {T.shape}.")
+        values = _one_time_at_a_time(fn, params)
     return values, problem
 
 

@@ -1,0 +1,196 @@
+"""Evaluation benchmarks of the evolution engine (scripts, not tests; results in README.md).
+
+    python benchmarks/bench_evaluation.py all          # everything below, ~5 minutes on 2 idle cores
+    python benchmarks/bench_evaluation.py throughput   # pool evaluator vs the original's loop (goal >= 1.5x)
+    python benchmarks/bench_evaluation.py step-share   # share of 3D evaluation time in stepSimulation (>= 0.92)
+    python benchmarks/bench_evaluation.py speedup      # 2 pool workers vs serial on 30 genomes (>= 1.85x)
+    python benchmarks/bench_evaluation.py memory       # RSS growth over 1000 evaluations (< 20 MB)
+
+All use the same 30 random genomes in the paper's bounds (seed 0), the paper's
+2500 steps and |x| - |y|. ``--generations`` sets how many generations each timing
+averages (default 3).
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import os
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+from quadlib._pybullet import p
+from quadlib._silence import silenced
+from quadlib.bounds import GeneBounds
+from quadlib.evolution import PoolEvaluator, SerialEvaluator, WorldSpec
+from quadlib.evolution.worlds import cached_world, fitness_of
+from quadlib.fitness import abs_x_minus_abs_y
+from quadlib.gait import Gait
+from quadlib.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT
+from quadlib.world3d import EPISODE_STEPS, SETTLE_STEPS, SPAWN_POSITION
+
+SPEC = WorldSpec("3d")
+N_GENOMES = 30
+
+
+def genomes(n: int = N_GENOMES) -> np.ndarray:
+    return GeneBounds.paper(0.12).sample(np.random.default_rng(0), n)
+
+
+# -- the original's loop (REFERENCE-MODEL.md, "Parallelism"), as a baseline ------------------------
+_LOCK = None
+_URDF_PATH = os.path.join(tempfile.gettempdir(), "quadlib-bench-seed-style.urdf")
+
+
+def _init_seed_worker(lock):
+    global _LOCK
+    _LOCK = lock
+
+
+def seed_style_fitness(genome) -> float:
+    """One evaluation as the original did it: a new client, the URDF written to one shared file under a
+    lock, 200 settle steps, then 8 ``setJointMotorControl2`` calls per step.
+
+    One deviation, so that the fitness is identical to quadlib's: deterministicOverlappingPairs=1 is set
+    (the original did not set it; without it the trajectories differ, see quadlib.world3d).
+    """
+    gait = Gait(genome)
+    with silenced():
+        client = p.connect(p.DIRECT)
+    try:
+        p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=client)
+        p.setGravity(0, 0, -10, physicsClientId=client)
+        plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
+        p.createMultiBody(0, plane, physicsClientId=client)
+        with _LOCK:
+            with open(_URDF_PATH, "w") as handle:
+                handle.write(PAPER_BODY.to_urdf())
+            with silenced():
+                body = p.loadURDF(_URDF_PATH, SPAWN_POSITION, physicsClientId=client)
+        amp, off, ph = np.radians(gait.triplets).T
+        for i in range(EPISODE_STEPS):
+            if i >= SETTLE_STEPS:
+                t = i - SETTLE_STEPS
+                for j in range(8):
+                    k = PAPER_INDEX_OF_URDF_JOINT[j]
+                    target = off[k] + amp[k] * np.sin(gait.frequency * t + ph[k])
+                    p.setJointMotorControl2(body, j, p.POSITION_CONTROL, targetPosition=target, force=gait.force,
+                                            physicsClientId=client)
+            p.stepSimulation(physicsClientId=client)
+        x, y, _ = p.getBasePositionAndOrientation(body, physicsClientId=client)[0]
+        return abs_x_minus_abs_y(x, y)
+    finally:
+        p.disconnect(client)
+
+
+def seed_style_generation(batch, workers: int) -> np.ndarray:
+    """A new pool every generation, as the original did."""
+    ctx = multiprocessing.get_context("spawn")
+    lock = ctx.Lock()
+    with ctx.Pool(workers, initializer=_init_seed_worker, initargs=(lock,)) as pool:
+        return np.array(pool.map(seed_style_fitness, list(batch)))
+
+
+# -- the benchmarks ---------------------------------------------------------------------------
+def bench_throughput(generations: int, workers: int = 2) -> dict:
+    batch = genomes()
+    started = time.perf_counter()
+    for _ in range(generations):
+        seed_fit = seed_style_generation(batch, workers)
+    seed_s = (time.perf_counter() - started) / generations
+    started = time.perf_counter()
+    with PoolEvaluator(SPEC, workers=workers) as pool:  # built once per run; its start-up is counted
+        for _ in range(generations):
+            pool_fit = pool.evaluate(batch)
+    pool_s = (time.perf_counter() - started) / generations
+    return {"seed_style_s_per_generation": seed_s, "pool_s_per_generation": pool_s,
+            "speedup": seed_s / pool_s, "identical_fitness": bool(np.array_equal(seed_fit, pool_fit))}
+
+
+def bench_step_share(generations: int) -> dict:
+    batch = genomes()
+    cached_world(SPEC)  # built (and settled) once, as in every worker
+    inside = [0.0]
+    real_step = p.stepSimulation
+
+    def timed_step(*args, **kwargs):
+        t0 = time.perf_counter()
+        out = real_step(*args, **kwargs)
+        inside[0] += time.perf_counter() - t0
+        return out
+
+    p.stepSimulation = timed_step
+    try:
+        started = time.perf_counter()
+        for _ in range(generations):
+            for g in batch:
+                fitness_of(SPEC, g)
+        total = time.perf_counter() - started
+    finally:
+        p.stepSimulation = real_step
+    return {"evaluations": generations * len(batch), "total_s": total, "step_s": inside[0],
+            "share": inside[0] / total}
+
+
+def bench_speedup(generations: int, workers: int = 2) -> dict:
+    batch = genomes()
+    serial = SerialEvaluator(SPEC)
+    serial.evaluate(batch[:1])  # build the world outside the timing, as the pool does below
+    started = time.perf_counter()
+    for _ in range(generations):
+        serial_fit = serial.evaluate(batch)
+    serial_s = (time.perf_counter() - started) / generations
+    with PoolEvaluator(SPEC, workers=workers) as pool:
+        pool.evaluate(batch[:workers * 2])  # warm: workers started, worlds built
+        started = time.perf_counter()
+        for _ in range(generations):
+            pool_fit = pool.evaluate(batch)
+        pool_s = (time.perf_counter() - started) / generations
+    return {"serial_s_per_generation": serial_s, "pool_s_per_generation": pool_s, "speedup": serial_s / pool_s,
+            "identical_fitness": bool(np.array_equal(serial_fit, pool_fit))}
+
+
+def _rss_mb() -> float:
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def bench_memory(evaluations: int = 1000, warm: int = 30) -> dict:
+    batch = GeneBounds.paper(0.12).sample(np.random.default_rng(1), evaluations)
+    for g in batch[:warm]:
+        fitness_of(SPEC, g)
+    before = _rss_mb()
+    for g in batch[warm:]:
+        fitness_of(SPEC, g)
+    after = _rss_mb()
+    return {"evaluations": evaluations, "rss_after_warmup_mb": before, "rss_end_mb": after,
+            "growth_mb": after - before}
+
+
+BENCHES = {"throughput": bench_throughput, "step-share": bench_step_share, "speedup": bench_speedup,
+           "memory": bench_memory}
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("bench", choices=(*BENCHES, "all"))
+    parser.add_argument("--generations", type=int, default=3, help="generations each timing averages")
+    args = parser.parse_args(argv)
+    names = list(BENCHES) if args.bench == "all" else [args.bench]
+    print(f"load average before: {os.getloadavg()[0]:.2f} (2 cores)")
+    for name in names:
+        result = BENCHES[name]() if name == "memory" else BENCHES[name](args.generations)
+        print(name + ": " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                                      for k, v in result.items()), flush=True)
+    print(f"load average after: {os.getloadavg()[0]:.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

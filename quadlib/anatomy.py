@@ -1,0 +1,249 @@
+"""Where the body's joints and masses really are: the leg's kinematic chain, posed and drawn.
+
+The chain of each leg mirrors ``Morphology.to_urdf`` link by link (REFERENCE-MODEL.md):
+
+- ``"paper"``: the hip joint's origin is the torso's centre; the proximal capsule
+  hangs at the leg's corner by its collision offset; the knee joint's origin is
+  that same offset (the proximal capsule's centre); links carry their mass at
+  their link frame: the proximal masses at the torso centre, the distal masses
+  at the knees.
+- ``"conventional"``: hip at the top of the leg, knee at the bottom of the
+  proximal segment, masses at the capsules' centres.
+
+All joints turn about the torso's y axis (every leg swings in the sagittal
+plane). Angles are pybullet's: radians, positive about +y, which swings a
+hanging foot backwards (towards -x). Points are in the torso frame (x forward,
+y left, z up), metres. ``tests/test_anatomy.py`` checks these points against
+pybullet's own link frames and centres of mass.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .gait import LEGS, GaitError
+from .morphology import CONVENTIONAL_BODY, PAPER_BODY, Morphology
+
+PROX_COLUMNS = (0, 2, 4, 6)  # hip joints of LH, LF, RH, RF in the paper's joint order
+DIST_COLUMNS = (1, 3, 5, 7)  # knee joints
+
+
+@dataclass(frozen=True)
+class LegChain:
+    """One leg's links as the URDF builds them (all vectors torso- or link-frame, m)."""
+
+    hip: np.ndarray  # hip joint origin, torso frame
+    prox_collision: np.ndarray  # proximal capsule centre, proximal link frame
+    knee: np.ndarray  # knee joint origin, proximal link frame
+    dist_collision: np.ndarray  # distal capsule centre, distal link frame
+    prox_com: np.ndarray  # proximal centre of mass, proximal link frame
+    dist_com: np.ndarray  # distal centre of mass, distal link frame
+
+
+def leg_chain(morphology: Morphology, leg: str) -> LegChain:
+    """The link offsets of one leg, as ``Morphology.to_urdf`` writes them."""
+    if leg not in LEGS:
+        raise GaitError(f"unknown leg {leg!r}; legs are {list(LEGS)}")
+    m = morphology
+    x, y = m.leg_xy(leg)
+    if m.hip_mode == "paper":
+        corner = np.array([x, y, m.prox_center_z])
+        return LegChain(hip=np.zeros(3), prox_collision=corner, knee=corner,
+                        dist_collision=np.array([0.0, 0.0, m.dist_center_offset]),
+                        prox_com=np.zeros(3), dist_com=np.zeros(3))
+    top = m.prox_center_z + m.prox_height / 2
+    prox_col = np.array([0.0, 0.0, -m.prox_height / 2])
+    dist_col = np.array([0.0, 0.0, -m.gap - m.dist_height / 2])
+    return LegChain(hip=np.array([x, y, top]), prox_collision=prox_col, knee=np.array([0.0, 0.0, -m.prox_height]),
+                    dist_collision=dist_col, prox_com=prox_col, dist_com=dist_col)
+
+
+def rotate_y(v, angle):
+    """Rotate vectors ``v`` (..., 3) about +y by ``angle`` rad (broadcast over leading axes)."""
+    v = np.asarray(v, dtype=float)
+    angle = np.asarray(angle, dtype=float)
+    c, s = np.cos(angle), np.sin(angle)
+    x, y, z = v[..., 0], v[..., 1], v[..., 2]
+    return np.stack(np.broadcast_arrays(x * c + z * s, y, -x * s + z * c), axis=-1)
+
+
+@dataclass(frozen=True)
+class LegPose:
+    """One leg posed at given joint angles; every point in the torso frame, m."""
+
+    leg: str
+    hip: np.ndarray  # a point of the hip axis (the axis runs along y)
+    knee: np.ndarray  # a point of the knee axis
+    prox_ends: np.ndarray  # (2, 3) ends of the proximal capsule's cylinder part (top, bottom)
+    dist_ends: np.ndarray  # (2, 3) same for the distal capsule
+    prox_mass: np.ndarray  # where the proximal segment's mass sits
+    dist_mass: np.ndarray
+    foot: np.ndarray  # the distal capsule's far tip: the lowest point of a leg hanging straight
+
+
+def leg_pose(morphology: Morphology, leg: str, hip_angle: float = 0.0, knee_angle: float = 0.0) -> LegPose:
+    """Forward kinematics of one leg; angles in rad (pybullet's sign), 0 = hanging straight down."""
+    chain = leg_chain(morphology, leg)
+    m = morphology
+
+    def in_prox(v):
+        return chain.hip + rotate_y(v, hip_angle)
+
+    knee = in_prox(chain.knee)
+
+    def in_dist(v):
+        return knee + rotate_y(v, hip_angle + knee_angle)
+
+    half_p = np.array([0.0, 0.0, m.prox_length / 2])
+    half_d = np.array([0.0, 0.0, m.dist_length / 2])
+    tip = chain.dist_collision - [0.0, 0.0, m.dist_length / 2 + m.dist_radius]
+    return LegPose(
+        leg=leg, hip=chain.hip.copy(), knee=knee,
+        prox_ends=np.stack([in_prox(chain.prox_collision + half_p), in_prox(chain.prox_collision - half_p)]),
+        dist_ends=np.stack([in_dist(chain.dist_collision + half_d), in_dist(chain.dist_collision - half_d)]),
+        prox_mass=in_prox(chain.prox_com), dist_mass=in_dist(chain.dist_com), foot=in_dist(tip))
+
+
+def foot_positions(morphology: Morphology, joint_angles) -> np.ndarray:
+    """Foot tips in the torso frame for many samples: (n, 8) joint angles (rad, paper order) -> (n, 4, 3).
+
+    Legs in the order LH, LF, RH, RF. Vectorised ``leg_pose(...).foot``.
+    """
+    q = np.asarray(joint_angles, dtype=float)
+    if q.ndim != 2 or q.shape[1] != 8:
+        raise GaitError(f"joint_angles must have shape (n, 8) (paper joint order), got {q.shape}")
+    m = morphology
+    feet = []
+    for i, leg in enumerate(LEGS):
+        chain = leg_chain(m, leg)
+        hip, knee = q[:, PROX_COLUMNS[i]], q[:, DIST_COLUMNS[i]]
+        knee_point = chain.hip + rotate_y(chain.knee, hip)
+        tip = chain.dist_collision - [0.0, 0.0, m.dist_length / 2 + m.dist_radius]
+        feet.append(knee_point + rotate_y(tip, hip + knee))
+    return np.stack(feet, axis=1)
+
+
+# -- drawing -------------------------------------------------------------------------------
+LEFT_COLOUR, RIGHT_COLOUR = "tab:blue", "tab:red"  # left legs blue, right legs red (as the URDF's colours)
+MASS_SCALE = 900.0  # marker area (points^2) per kg
+
+
+def _stadium(p0, p1, radius, n: int = 24) -> np.ndarray:
+    """Outline (2D) of a capsule with cylinder ends p0, p1 (2D points) seen side-on."""
+    p0, p1 = np.asarray(p0, float), np.asarray(p1, float)
+    d = p1 - p0
+    base = np.arctan2(d[1], d[0]) if np.hypot(*d) > 0 else -np.pi / 2
+    a1 = base + np.linspace(-np.pi / 2, np.pi / 2, n)
+    a0 = base + np.linspace(np.pi / 2, 3 * np.pi / 2, n)
+    cap1 = p1 + radius * np.stack([np.cos(a1), np.sin(a1)], 1)
+    cap0 = p0 + radius * np.stack([np.cos(a0), np.sin(a0)], 1)
+    return np.vstack([cap1, cap0, cap1[:1]])
+
+
+def _plane(view: str):
+    if view == "side":
+        return (0, 2), "x (m, forward)"
+    if view == "front":
+        return (1, 2), "y (m, left)"
+    raise GaitError(f"view is 'side' or 'front', got {view!r}")
+
+
+def draw_body(morphology: Morphology = PAPER_BODY, view: str = "side", ax=None, hip_angle_deg: float = 0.0,
+              knee_angle_deg: float = 0.0, sweep_deg: float = 25.0, legend: bool = True):
+    """Draw the body from the side (x-z, seen from its left) or the front (y-z, seen from ahead).
+
+    Marks the torso, the capsule outlines, the hip and knee axes (in a side view an
+    axis along y is a point, drawn as a circled cross; in a front view a line) and
+    the mass points (area proportional to mass). ``sweep_deg``: also draw, dotted,
+    the arc a foot tip sweeps when the hip turns by +/- that angle. Returns the Axes.
+    """
+    import matplotlib.pyplot as plt
+
+    (i, j), xlabel = _plane(view)
+    m = morphology
+    if ax is None:
+        _, ax = plt.subplots(figsize=(5, 4))
+    hip, knee = np.radians(hip_angle_deg), np.radians(knee_angle_deg)
+    half = np.array([m.torso_length, m.torso_width, m.torso_height]) / 2
+    ax.add_patch(plt.Rectangle((-half[i], -half[j]), 2 * half[i], 2 * half[j], facecolor="wheat",
+                               edgecolor="peru", zorder=1, label="torso"))
+    # draw the far side first: right legs in a side view from the left, hind legs in a front view
+    order = ("RH", "RF", "LH", "LF") if view == "side" else ("LH", "RH", "LF", "RF")
+    for leg in order:
+        pose = leg_pose(m, leg, hip, knee)
+        colour = LEFT_COLOUR if leg.startswith("L") else RIGHT_COLOUR
+        for ends, radius, fill in ((pose.prox_ends, m.prox_radius, 0.35), (pose.dist_ends, m.dist_radius, 0.2)):
+            outline = _stadium(ends[0][[i, j]], ends[1][[i, j]], radius)
+            ax.fill(outline[:, 0], outline[:, 1], color=colour, alpha=fill, zorder=2)
+            ax.plot(outline[:, 0], outline[:, 1], color=colour, linewidth=1, zorder=2)
+        if sweep_deg:
+            arc = np.radians(np.linspace(-sweep_deg, sweep_deg, 41))
+            tips = np.array([leg_pose(m, leg, hip + a, knee).foot for a in arc])
+            ax.plot(tips[:, i], tips[:, j], ":", color=colour, linewidth=1.2, zorder=2)
+    _draw_axes_and_masses(ax, m, view, hip, knee)
+    ax.set_aspect("equal")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("z (m, up)")
+    ax.set_title(f"{m.hip_mode} body, {view} view", fontsize="medium")
+    ax.grid(alpha=0.25)
+    ax.autoscale_view()
+    if legend:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize="small")
+    return ax
+
+
+def _draw_axes_and_masses(ax, m: Morphology, view: str, hip: float, knee: float):
+    (i, j), _ = _plane(view)
+    poses = [leg_pose(m, leg, hip, knee) for leg in LEGS]
+    masses = [(np.zeros(3), m.torso_mass)] + [(pt, mass) for pose in poses for pt, mass in
+                                             ((pose.prox_mass, m.prox_mass), (pose.dist_mass, m.dist_mass))]
+    labelled = set()
+
+    def once(label):
+        if label in labelled:
+            return None
+        labelled.add(label)
+        return label
+
+    for pose in poses:
+        for point, label, colour in ((pose.hip, "hip axis", "black"), (pose.knee, "knee axis", "darkgreen")):
+            if view == "side":
+                ax.plot(point[i], point[j], marker="$\\otimes$", markersize=13, color=colour, linestyle="none",
+                        zorder=5, label=once(label))
+            else:  # the axis runs along y: a line across the leg (paper hips: one line through the torso centre)
+                y0, y1 = point[1] - 2 * m.prox_radius, point[1] + 2 * m.prox_radius
+                ax.plot([y0, y1], [point[2], point[2]], "-.", color=colour, linewidth=2, zorder=5,
+                        label=once(label))
+    total = {}
+    for point, mass in masses:
+        key = (round(point[i], 6), round(point[j], 6))
+        total[key] = total.get(key, 0.0) + mass
+    for (u, v), mass in total.items():
+        ax.scatter([u], [v], s=MASS_SCALE * mass, facecolors="none", edgecolors="black", linewidths=1.5, zorder=6,
+                   label=once("mass point (area ~ kg)"))
+        ax.annotate(f"{mass:.1f} kg", (u, v), textcoords="offset points", xytext=(7, -11), fontsize="x-small",
+                    zorder=7)
+
+
+def plot_anatomy(bodies=(PAPER_BODY, CONVENTIONAL_BODY), sweep_deg: float = 25.0):
+    """Side and front views of each body, one row per body (paper above conventional). Returns the Figure."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(bodies), 2, figsize=(11, 3.6 * len(bodies)), layout="constrained",
+                             squeeze=False)
+    for row, body in zip(axes, bodies):
+        draw_body(body, "side", ax=row[0], sweep_deg=sweep_deg, legend=False)
+        draw_body(body, "front", ax=row[1], sweep_deg=0, legend=row is axes[0])
+    return fig
+
+
+def settled_still(morphology: Morphology = PAPER_BODY, camera=None) -> np.ndarray:
+    """A TinyRenderer picture (H, W, 3) of the body after its 200-step drop, before any command."""
+    from .render import Camera
+    from .world3d import SETTLE_STEPS, simulate
+
+    camera = camera or Camera(width=400, height=300, distance=0.8, yaw=35.0, pitch=-20.0)
+    rollout = simulate("boogie", steps=SETTLE_STEPS, morphology=morphology, frame_every=1, camera=camera)
+    return rollout.frames[0]

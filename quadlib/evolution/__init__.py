@@ -1,0 +1,22 @@
+"""Evolution engine: the paper's GA with pluggable evaluators, checkpoints and progress.
+
+- ``config``: ``GAConfig``, the GA's settings (defaults: the paper's driver).
+- ``operators``: selection, crossover, mutation, random genomes (plain functions).
+- ``ga``: ``GeneticAlgorithm``, the ask/tell core.
+- ``worlds``: ``WorldSpec``, which world evaluates a genome and how it is scored.
+- ``evaluators``: serial, process pool, any Executor, Dask.
+- ``checkpoint``: atomic JSON checkpoints; ``progress``: one line per generation.
+- ``run``: ``evolve``, the loop that ties them together.
+"""
+
+from .config import ConfigError, GAConfig
+from .checkpoint import CheckpointError
+from .evaluators import (DaskEvaluator, EvaluationError, Evaluator, ExecutorEvaluator, PoolEvaluator,
+                         SerialEvaluator, WorkerDiedError, make_evaluator)
+from .ga import GeneticAlgorithm
+from .run import EvolutionResult, evolve
+from .worlds import WORLDS, WorldError, WorldSpec
+
+__all__ = ["CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator", "EvolutionResult",
+           "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "PoolEvaluator", "SerialEvaluator", "WORLDS",
+           "WorkerDiedError", "WorldError", "WorldSpec", "evolve", "make_evaluator"]

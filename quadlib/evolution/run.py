@@ -1,0 +1,145 @@
+"""``evolve``: the GA, an evaluator, checkpoints and progress in one short loop.
+
+::
+
+    from quadlib.evolution import GAConfig, WorldSpec, evolve
+    result = evolve(WorldSpec("3d", fitness="abs_x_minus_abs_y"), GAConfig.paper(0.12),
+                    generations=20, seed=1, workers=2, checkpoint="run.ckpt.json")
+    result.best_genome, result.history
+
+The history depends only on the settings and the seed, not on the evaluator:
+serial, a process pool and Dask give the same numbers. A checkpoint is written
+after every generation; ``resume=True`` continues it to the same result an
+uninterrupted run reaches, and refuses a checkpoint made with other settings.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import numbers
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .checkpoint import check_settings, load_checkpoint, save_checkpoint, write_json_atomic
+from .config import GAConfig
+from .evaluators import EvaluationError, Evaluator, make_evaluator
+from .ga import GeneticAlgorithm
+from .progress import Progress
+from .worlds import WorldSpec
+
+
+def run_settings(spec: WorldSpec, config: GAConfig, seed) -> dict:
+    """What fixes a run's result (a resume must match it): GA config, world spec, seed."""
+    return {"ga": config.to_dict(), "world": spec.to_dict(), "seed": seed}
+
+
+@dataclass
+class EvolutionResult:
+    """A finished (or stopped) run: history, best genome, settings. ``save`` writes the CLI's JSON."""
+
+    history: list
+    best_genome: list
+    best_fitness: float | None
+    config: dict
+    evaluations: int = 0  # simulated in this session (elites are not re-simulated)
+    elapsed_s: float = 0.0  # wall time of this session
+    # also: "wall_s", seconds since this session started at the end of each of its generations
+    extras: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return {"history": self.history, "best_genome": self.best_genome, "best_fitness": self.best_fitness,
+                "config": self.config, "evaluations": self.evaluations, "elapsed_s": self.elapsed_s,
+                **self.extras}
+
+    def save(self, path) -> None:
+        write_json_atomic(path, self.to_dict())
+
+    @classmethod
+    def load(cls, path) -> "EvolutionResult":
+        data = json.loads(Path(path).read_text())
+        known = {k: data.pop(k) for k in ("history", "best_genome", "best_fitness", "config",
+                                          "evaluations", "elapsed_s") if k in data}
+        return cls(**known, extras=data)
+
+    @property
+    def best_curve(self) -> list:
+        """Best fitness per generation (None where no fitness was finite)."""
+        return [r["best_fitness"] for r in self.history]
+
+
+def _start(spec, config, seed, checkpoint, resume) -> GeneticAlgorithm:
+    if not resume:
+        return GeneticAlgorithm(config, seed=seed)
+    if checkpoint is None:
+        raise ValueError("resume=True needs the checkpoint file to resume from")
+    data = load_checkpoint(checkpoint)
+    check_settings(checkpoint, data["settings"], json.loads(json.dumps(run_settings(spec, config, seed))))
+    return GeneticAlgorithm.from_state(config, data["state"])
+
+
+def _kept(checkpoint, ga: GeneticAlgorithm) -> str:
+    """What a failed run leaves behind, for its error message."""
+    if checkpoint is None:
+        return ""
+    if ga.generation == 0 or not Path(checkpoint).exists():
+        return "; no checkpoint was written yet"
+    return (f"; the last checkpoint ({checkpoint}, {ga.generation} generations) is intact: "
+            "resume it (resume=True, or --resume)")
+
+
+def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, generations: int = 20, seed=0,
+           evaluator: Evaluator | None = None, workers: int = 1, client=None, checkpoint=None,
+           resume: bool = False, callback=None, stream=sys.stdout) -> EvolutionResult:
+    """Run the GA until ``generations`` generations are evaluated.
+
+    spec: the world and fitness (default ``WorldSpec()``: 3D, |x| - |y|, 2500 steps).
+    config: the GA (default ``GAConfig()``: the paper's).
+    seed: an int (or None for fresh entropy -- not reproducible, not resumable).
+    evaluator: any ``Evaluator`` (left open); else one is made from ``workers`` /
+        ``client`` (1: serial, more: a process pool, a Dask client: Dask) and closed.
+    checkpoint: a JSON file written after every generation; ``resume`` continues it.
+    callback: ``callback(record, ga)`` after every generation (see ``progress``).
+    stream: where the one-line-per-generation progress goes (None: silent).
+    """
+    spec = spec if spec is not None else WorldSpec()
+    config = config if config is not None else GAConfig()
+    if int(generations) != generations or generations < 1:
+        raise ValueError(f"generations must be a whole number >= 1, got {generations!r}")
+    generations = int(generations)
+    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral)):
+        raise ValueError(f"seed must be a whole number (or None), got {seed!r}: it is saved in the checkpoint")
+    seed = None if seed is None else int(seed)
+    settings = run_settings(spec, config, seed)
+    ga = _start(spec, config, seed, checkpoint, resume)
+    own = evaluator is None
+    if own:
+        evaluator = make_evaluator(spec, workers=workers, client=client)
+    progress = Progress(generations, stream=stream, callbacks=[callback])
+    evaluations, started, wall = 0, time.perf_counter(), []
+    try:
+        while ga.generation < generations:
+            progress.start_generation()
+            genomes = ga.ask()
+            try:
+                fitness = evaluator.evaluate(genomes)
+            except EvaluationError as exc:
+                raise type(exc)(f"generation {ga.generation} failed: {exc}{_kept(checkpoint, ga)}") from None
+            record = ga.tell(fitness)
+            evaluations += len(genomes)
+            if checkpoint is not None:
+                save_checkpoint(checkpoint, settings, ga.state_dict())
+            progress.end_generation(record, ga)
+            wall.append(round(time.perf_counter() - started, 3))
+    finally:
+        if own:
+            evaluator.close()
+    best = ga.best_fitness
+    return EvolutionResult(
+        history=ga.history, best_genome=[float(g) for g in ga.best_genome],
+        best_fitness=best if math.isfinite(best) else None,
+        config={**settings, "generations": generations, "frequency": config.frequency},
+        evaluations=evaluations, elapsed_s=time.perf_counter() - started,
+        extras={"wall_s": wall, "evaluator": repr(evaluator)})

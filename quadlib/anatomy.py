@@ -181,7 +181,8 @@ def draw_body(morphology: Morphology = PAPER_BODY, view: str = "side", ax=None, 
         if sweep_deg:
             arc = np.radians(np.linspace(-sweep_deg, sweep_deg, 41))
             tips = np.array([leg_pose(m, leg, hip + a, knee).foot for a in arc])
-            ax.plot(tips[:, i], tips[:, j], ":", color=colour, linewidth=1.2, zorder=2)
+            ax.plot(tips[:, i], tips[:, j], ":", color="dimgray", linewidth=1.2, zorder=2,
+                    label=f"foot tip path, hip +/-{sweep_deg:g} deg" if leg == order[-1] else None)
     _draw_axes_and_masses(ax, m, view, hip, knee)
     ax.set_aspect("equal")
     ax.set_xlabel(xlabel)
@@ -208,34 +209,50 @@ def _draw_axes_and_masses(ax, m: Morphology, view: str, hip: float, knee: float)
         return label
 
     for pose in poses:
+        y_leg = m.leg_xy(pose.leg)[1]
         for point, label, colour in ((pose.hip, "hip axis", "black"), (pose.knee, "knee axis", "darkgreen")):
             if view == "side":
                 ax.plot(point[i], point[j], marker="$\\otimes$", markersize=13, color=colour, linestyle="none",
                         zorder=5, label=once(label))
-            else:  # the axis runs along y: a line across the leg (paper hips: one line through the torso centre)
-                y0, y1 = point[1] - 2 * m.prox_radius, point[1] + 2 * m.prox_radius
-                ax.plot([y0, y1], [point[2], point[2]], "-.", color=colour, linewidth=2, zorder=5,
-                        label=once(label))
-    total = {}
+            else:  # the axis runs along y: drawn as a line across the leg, at the axis' height
+                ax.plot([y_leg - 2 * m.prox_radius, y_leg + 2 * m.prox_radius], [point[2], point[2]], "-.",
+                        color=colour, linewidth=2, zorder=5, label=once(label))
+    groups = {}
     for point, mass in masses:
-        key = (round(point[i], 6), round(point[j], 6))
-        total[key] = total.get(key, 0.0) + mass
-    for (u, v), mass in total.items():
-        ax.scatter([u], [v], s=MASS_SCALE * mass, facecolors="none", edgecolors="black", linewidths=1.5, zorder=6,
-                   label=once("mass point (area ~ kg)"))
-        ax.annotate(f"{mass:.1f} kg", (u, v), textcoords="offset points", xytext=(7, -11), fontsize="x-small",
+        groups.setdefault((round(point[i], 6), round(point[j], 6)), []).append(mass)
+    for (u, v), group in groups.items():
+        ax.scatter([u], [v], s=MASS_SCALE * sum(group), facecolors="none", edgecolors="black", linewidths=1.5,
+                   zorder=6, label=once("mass point (area ~ kg)"))
+        ax.annotate(_mass_label(group), (u, v), textcoords="offset points", xytext=(7, -11), fontsize="x-small",
                     zorder=7)
+
+
+def _mass_label(group) -> str:
+    """'0.3 + 4 x 0.2 = 1.1 kg': the masses that share one point of a view."""
+    counts = {}
+    for mass in group:
+        counts[mass] = counts.get(mass, 0) + 1
+    parts = [f"{n} x {mass:g}" if n > 1 else f"{mass:g}" for mass, n in counts.items()]
+    text = " + ".join(parts)
+    return f"{text} = {sum(group):.2g} kg" if len(group) > 1 else f"{text} kg"
 
 
 def plot_anatomy(bodies=(PAPER_BODY, CONVENTIONAL_BODY), sweep_deg: float = 25.0):
     """Side and front views of each body, one row per body (paper above conventional). Returns the Figure."""
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(len(bodies), 2, figsize=(11, 3.6 * len(bodies)), layout="constrained",
+    fig, axes = plt.subplots(len(bodies), 2, figsize=(12, 3.6 * len(bodies)), layout="constrained",
                              squeeze=False)
-    for row, body in zip(axes, bodies):
-        draw_body(body, "side", ax=row[0], sweep_deg=sweep_deg, legend=False)
-        draw_body(body, "front", ax=row[1], sweep_deg=0, legend=row is axes[0])
+    for k, body in enumerate(bodies):
+        draw_body(body, "side", ax=axes[k, 0], sweep_deg=sweep_deg, legend=False)
+        draw_body(body, "front", ax=axes[k, 1], sweep_deg=0, legend=False)
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    more = dict(zip(*axes[0, 1].get_legend_handles_labels()[::-1]))
+    for label, handle in more.items():
+        if label not in labels:
+            handles.append(handle)
+            labels.append(label)
+    fig.legend(handles, labels, loc="outside right upper", fontsize="small")
     return fig
 
 

@@ -35,7 +35,7 @@ _FOOT_OF_LEG = {leg: f"{leg}-dist" for leg in LEGS}
 
 
 # -- outlines ----------------------------------------------------------------------------
-def capsule_outline(a, b, radius: float, arc_points: int = 10) -> np.ndarray:
+def capsule_outline(a, b, radius: float, arc_points: int = 11) -> np.ndarray:
     """Polygon (m, 2) of a capsule: the segment a-b swept by a disc of ``radius``."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     axis = b - a
@@ -155,9 +155,10 @@ def draw_pose(geometry: dict, poses, names, ax=None, feet_down=None, width: floa
 
 def draw_frame(rollout, index: int = -1, step: int | None = None, ax=None, width: float = 1.0):
     """One sample of a 2D rollout (the last by default, or the one nearest ``step``)."""
+    poses = _poses(rollout)
     i = _sample_index(rollout, index, step)
     t = rollout.step_index[i] * rollout.dt
-    return draw_pose(rollout.extras["geometry"], _poses(rollout)[i], rollout.extras["body_names"], ax=ax,
+    return draw_pose(rollout.extras["geometry"], poses[i], rollout.extras["body_names"], ax=ax,
                      feet_down=rollout.foot_contacts[i], width=width,
                      title=f"{rollout.gait.name or 'gait'}: step {rollout.step_index[i]} ({t:.2f} s)")
 
@@ -283,3 +284,43 @@ def filmstrip(rollout, count: int = 8, start: int | None = None, stop: int | Non
     ax.figure.tight_layout()
     return ax
 
+
+
+# -- footfalls -------------------------------------------------------------------------------
+def contact_intervals(times, down) -> list[tuple[float, float]]:
+    """(start, duration) of each run of True in ``down`` (bools sampled at ``times``, s)."""
+    down = np.asarray(down, dtype=bool)
+    times = np.asarray(times, dtype=float)
+    if not len(times):
+        return []
+    dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
+    edges = np.flatnonzero(np.diff(np.r_[False, down, False].astype(int)))
+    return [(times[a], times[b - 1] - times[a] + dt) for a, b in zip(edges[::2], edges[1::2])]
+
+
+def plot_footfalls(rollout, start: int | None = None, stop: int | None = None, ax=None):
+    """Which feet touch the ground when: one bar per leg (LH, LF, RH, RF), dark where the foot is down.
+
+    ``start``/``stop`` in simulation steps (default: the control phase). Works for 2D and 3D rollouts.
+    """
+    if ax is None:
+        import matplotlib.pyplot as plt
+        _, ax = plt.subplots(figsize=(10, 2.4))
+    steps = rollout.step_index
+    keep = (steps >= (rollout.settle_steps if start is None else start)) & \
+        (steps <= (steps[-1] if stop is None else stop))
+    times = steps[keep] * rollout.dt
+    for row, leg in enumerate(LEGS):
+        color = LEFT_COLOR if leg.startswith("L") else RIGHT_COLOR
+        ax.broken_barh(contact_intervals(times, rollout.foot_contacts[keep, row]), (row - 0.4, 0.8),
+                       facecolors=color, edgecolor="none")
+    ax.set_yticks(range(len(LEGS)), LEGS)
+    ax.set_ylim(len(LEGS) - 0.5, -0.5)
+    if len(times):
+        ax.set_xlim(times[0], times[-1])
+    ax.set_xlabel("time (s)")
+    duty = rollout.foot_contacts[keep].mean(axis=0) if keep.any() else np.zeros(len(LEGS))
+    ax.set_title(f"{rollout.gait.name or 'gait'} ({rollout.world}): feet on the ground; share of time down "
+                 + ", ".join(f"{leg} {d:.0%}" for leg, d in zip(LEGS, duty)), fontsize="medium")
+    ax.figure.tight_layout()
+    return ax

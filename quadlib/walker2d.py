@@ -47,6 +47,9 @@ Servos (the control law, and why)
     per joint, no Python maths per step). During the settle phase the joints are
     held like pybullet's default motors (velocity 0, no position term:
     ``error_bias = 1``) with an unlimited torque.
+    One difference in timing, not in law: Chipmunk moves the bodies at the start
+    of a step and Bullet at the end, so an angle read after step k is the one
+    Bullet shows after step k - 1.
 
 Sign
     A positive pybullet joint angle (about the 3D +y axis) swings a hanging foot
@@ -62,6 +65,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pymunk
+from pymunk._chipmunk_cffi import lib as _cp
 
 from .gait import JOINT_NAMES, LEGS, GaitError
 from .morphology import Morphology
@@ -74,6 +78,7 @@ POSITION_GAIN = 0.1  # pybullet's default positionGain for POSITION_CONTROL
 BULLET_COMPOUND_MARGIN = 0.001  # m, added around an offset collision shape's bounding box
 BODY_NAMES = ("torso",) + JOINT_NAMES  # torso, then segments in paper joint order
 WALKER_GROUP = 1  # ShapeFilter group: the walker's shapes never collide with each other
+PARENT_ROWS = (0, 1, 0, 3, 0, 5, 0, 7)  # per joint, its parent's row in BODY_NAMES (hip: torso, knee: thigh)
 
 
 def servo_error_bias(position_gain: float, dt: float) -> float:
@@ -149,6 +154,29 @@ def body_geometry(morphology: Morphology) -> dict:
     return shapes
 
 
+def walker_table(morphology: Morphology) -> str:
+    """The walker's bodies as a text table: mass, moment, joint and centre of gravity, shape."""
+    lines = [f"{'body':<8} {'mass kg':>7} {'moment kg m^2':>13}  {'joint (x, y) m':<16} "
+             f"{'mass at (x, y) m':<17} shape",
+             f"{'torso':<8} {morphology.torso_mass:>7.3g} {torso_moment(morphology):>13.3e}  {'-':<16} "
+             f"{'(0, 0)':<17} box {morphology.torso_length:g} x {morphology.torso_height:g} m"]
+    for leg in LEGS:
+        layout = leg_layout(morphology, leg)
+        for seg, joint in (("prox", layout["hip"]), ("dist", layout["knee"])):
+            spec = layout[seg]
+            cog = spec["center_of_gravity"]
+            mass_at = (joint[0] + cog[0], joint[1] + cog[1])
+            g = spec["geometry"]
+            length = abs(g.a[1] - g.b[1])
+            lines.append(f"{leg + '-' + seg:<8} {spec['mass']:>7.3g} {spec['moment']:>13.3e}  "
+                         f"{_pair(joint):<16} {_pair(mass_at):<17} capsule {length:g} m, radius {g.radius:g} m")
+    return "\n".join(lines) + "\n(torso frame: x forward, y up, origin at the torso's centre)"
+
+
+def _pair(p) -> str:
+    return f"({p[0]:+.3f}, {p[1]:+.3f})"
+
+
 class Walker2D:
     """The walker in a fresh ``pymunk.Space`` (a ground and the body), joints at 0.
 
@@ -163,7 +191,8 @@ class Walker2D:
         self.bodies = (torso,) + self.segments
         self.servos, self.pivots, self.feet = tuple(servos), tuple(pivots), tuple(feet)
         self.torso_shape, self.ground, self.dt = torso_shape, ground, dt
-        self.parents = tuple(torso if i % 2 == 0 else self.segments[i - 1] for i in range(len(JOINT_NAMES)))
+        self.parents = tuple(self.bodies[row] for row in PARENT_ROWS)
+        self._handles = [body._body for body in self.bodies]
 
     # -- control ---------------------------------------------------------------------
     def hold(self, torque: float = math.inf):
@@ -185,26 +214,42 @@ class Walker2D:
             servo.phase = -float(target)
 
     # -- reading (pybullet's sign, paper joint order) --------------------------------
-    def joint_angles(self) -> np.ndarray:
-        return np.array([p.angle - c.angle for p, c in zip(self.parents, self.segments)])
+    def state(self) -> np.ndarray:
+        """(9, 4): x, y (up), angle, angular velocity of every body, ``BODY_NAMES`` order.
 
-    def joint_velocities(self) -> np.ndarray:
-        return np.array([p.angular_velocity - c.angular_velocity for p, c in zip(self.parents, self.segments)])
+        Read through Chipmunk's getters directly: a third of the cost of pymunk's properties.
+        """
+        get_p, get_a, get_w = _cp.cpBodyGetPosition, _cp.cpBodyGetAngle, _cp.cpBodyGetAngularVelocity
+        rows = []
+        for body in self._handles:
+            v = get_p(body)
+            rows.append((v.x, v.y, get_a(body), get_w(body)))
+        return np.array(rows)
 
     def poses(self) -> np.ndarray:
         """(9, 3): x, y (up), angle of every body's origin, ``BODY_NAMES`` order."""
-        return np.array([(b.position.x, b.position.y, b.angle) for b in self.bodies])
+        return self.state()[:, :3]
+
+    def joint_angles(self, state=None) -> np.ndarray:
+        """The 8 joint angles, rad, pybullet's sign (parent angle minus child angle in pymunk)."""
+        state = self.state() if state is None else state
+        return state[PARENT_ROWS, 2] - state[1:, 2]
+
+    def joint_velocities(self, state=None) -> np.ndarray:
+        """The 8 joint velocities, rad/s, pybullet's sign."""
+        state = self.state() if state is None else state
+        return state[PARENT_ROWS, 3] - state[1:, 3]
 
     def touching(self) -> tuple[list[bool], bool]:
         """Which feet (paper leg order) and whether the torso touch the ground now."""
-        feet = [_touches_ground(shape) for shape in self.feet]
-        return feet, _touches_ground(self.torso_shape)
+        return [_touches_ground(shape) for shape in self.feet], _touches_ground(self.torso_shape)
 
 
 def _touches_ground(shape) -> bool:
+    # the walker's shapes never collide with each other: any arbiter of this body is with the ground
     found = []
-    shape.body.each_arbiter(lambda arbiter: found.append(shape in arbiter.shapes))
-    return any(found)
+    shape.body.each_arbiter(found.append)
+    return bool(found)
 
 
 def build_walker(morphology: Morphology, physics) -> Walker2D:

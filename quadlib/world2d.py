@@ -274,10 +274,11 @@ class _Recorder:
     def sample(self, step: int):
         w = self.walker
         feet, torso = w.touching()
+        state = w.state()
         self.steps.append(step)
-        self.poses.append(w.poses())
-        self.q.append(w.joint_angles())
-        self.qd.append(w.joint_velocities())
+        self.poses.append(state[:, :3])
+        self.q.append(w.joint_angles(state))
+        self.qd.append(w.joint_velocities(state))
         self.tau.append(self.torques())
         self.feet.append(feet)
         self.torso.append(torso)

@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pytest
 
-from quadlib.evolution import CheckpointError, GAConfig, GeneticAlgorithm, WorldSpec, evolve
+from quadlib.evolution import CheckpointError, GAConfig, GeneticAlgorithm, WorldSpec, evolve, load_result
 from quadlib.evolution import checkpoint as ckpt
 
 SPHERE = WorldSpec("sphere")
@@ -110,3 +110,11 @@ def test_the_checkpoint_is_written_after_every_generation(tmp_path):
     quiet_evolve(generations=3, seed=9, checkpoint=path,
                  callback=lambda record, ga: seen.append(json.loads(path.read_text())["state"]["generation"]))
     assert seen == [1, 2, 3]
+
+
+def test_a_saved_result_loads_back(tmp_path):
+    result = quiet_evolve(generations=2, seed=10)
+    result.save(tmp_path / "run.json")
+    again = load_result(tmp_path / "run.json")
+    assert again.history == result.history and again.best_genome == result.best_genome
+    assert again.config == json.loads(json.dumps(result.config))

@@ -102,3 +102,12 @@ def test_a_dying_dask_worker_fails_the_run_with_a_clear_message():
             Client(cluster) as client:
         with pytest.raises(WorkerDiedError, match="generation 0 failed: a Dask worker died"):
             evolve(WorldSpec("crash"), SMALL, generations=1, seed=6, client=client, stream=None)
+
+
+def test_the_2d_walker_plugs_into_the_same_engine():
+    from quadlib.world2d import World2D
+    spec = WorldSpec("2d", steps=STEPS)
+    serial = evolve(spec, SMALL, generations=2, seed=7, stream=None)
+    with PoolEvaluator(spec, workers=2) as pool:
+        assert evolve(spec, SMALL, generations=2, seed=7, evaluator=pool, stream=None).history == serial.history
+    assert spec.score(World2D().final_position(serial.best_genome, steps=STEPS)) == serial.best_fitness

@@ -148,3 +148,12 @@ def test_finite_individuals_are_preferred_when_weights_are_zero():
 def test_selection_needs_two_individuals():
     with pytest.raises(ValueError, match="at least 2 individuals"):
         select_parents(np.random.default_rng(0), [1.0], 1)
+
+
+def test_gaussian_mutation_moves_genes_by_small_steps_within_the_bounds():
+    from quadlib.evolution.operators import gaussian_mutation
+    bounds = GeneBounds.paper(0.12)
+    genome = bounds.low + 0.5 * bounds.width
+    child = gaussian_mutation(np.random.default_rng(15), genome, bounds, rate=1.0)
+    assert child[0] == 0.12 and bounds.contains(child)
+    assert 0 < np.max(np.abs(child - genome)[1:] / bounds.width[1:]) < 0.5

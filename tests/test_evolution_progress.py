@@ -44,3 +44,9 @@ def test_a_stream_of_none_is_silent(capsys):
 def test_a_seed_that_cannot_be_saved_is_refused():
     with pytest.raises(ValueError, match="seed must be a whole number"):
         evolve(SPHERE, generations=1, seed=1.5, stream=None)
+
+
+def test_an_evaluator_for_another_world_than_the_runs_is_refused():
+    from quadlib.evolution import SerialEvaluator
+    with pytest.raises(ValueError, match="give one spec"):
+        evolve(SPHERE, generations=1, evaluator=SerialEvaluator(WorldSpec("3d")), stream=None)

@@ -33,17 +33,20 @@ the evaluation (about 0.1 s for 2500 steps).
 
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..bounds import PAPER_FREQUENCY, GeneBounds
+from ..evolution import GAConfig, GeneticAlgorithm, WorldSpec, make_evaluator
 from ..fitness import DEFAULT_FITNESS
 from ..gait import GENE_NAMES, N_GENES, Gait, GaitError, as_gait
 from ..morphology import PAPER_BODY, Morphology
 from ..world3d import EPISODE_STEPS
-from .tasks import MAX_WORLDS, world_for
+from .budget import run_budget
 from .scoring import score
+from .tasks import MAX_WORLDS, TaskEvaluator, world_for
 
 
 @dataclass(frozen=True)
@@ -140,6 +143,45 @@ class CoevolutionTask:
 def describe_body(morphology: Morphology) -> dict:
     """The evolved body's genes as a small plain dict (for tables and JSON)."""
     data = {g.field: getattr(morphology, g.field) for g in BODY_GENES}
-    data["total_mass"] = morphology.total_mass
-    data["foot_depth"] = morphology.foot_depth
+    data["total_mass"] = float(morphology.total_mass)
+    data["foot_depth"] = float(morphology.foot_depth)
     return data
+
+
+# -- the experiment: co-evolution against gait-only evolution at equal evaluations -----------------
+def coevolve_experiment(seeds=(1, 2, 3), budget: int = 450, steps: int = EPISODE_STEPS, workers: int = 2,
+                        frequency: float = PAPER_FREQUENCY, stream=sys.stdout) -> dict:
+    """The paper's GA on body+gait genomes and on gait genomes alone, ``budget`` evaluations per seed.
+
+    Both arms use the same GA settings (population 30, the paper's operators)
+    and the same seeds; the gait-only arm runs on the paper's body through the
+    engine's own evaluator. Afterwards each seed's best co-evolved gait is also
+    run on the paper's body, to see how much of its distance its body gives it.
+    """
+    body_config = GAConfig(bounds=coevolution_bounds(frequency))
+    gait_config = GAConfig.paper(frequency)
+    runs = []
+    with TaskEvaluator(CoevolutionTask(steps=steps), workers=workers) as body_eval, \
+            make_evaluator(WorldSpec(steps=steps), workers=workers) as gait_eval:
+        for seed in seeds:
+            built_before = body_eval.worlds_built
+            run = run_budget(GeneticAlgorithm(body_config, seed=seed), body_eval, budget, "body+gait", seed, stream)
+            run.extras["worlds_built"] = body_eval.worlds_built - built_before
+            runs.append(run)
+            runs.append(run_budget(GeneticAlgorithm(gait_config, seed=seed), gait_eval, budget, "gait only",
+                                   seed, stream))
+    return {"settings": {"seeds": list(seeds), "budget": budget, "steps": steps, "workers": workers,
+                         "frequency": frequency, "ga": body_config.to_dict()},
+            "runs": [r.to_dict() for r in runs],
+            "best_bodies": [_best_body_report(r, steps) for r in runs if r.label == "body+gait"]}
+
+
+def _best_body_report(run, steps: int) -> dict:
+    gait, body = decode(run.best_genome)
+    own, _ = world_for(body)
+    paper, _ = world_for(PAPER_BODY)
+    on_own = own.final_position(gait, steps=steps)
+    on_paper = paper.final_position(gait, steps=steps)
+    return {"seed": run.seed, "body": describe_body(body), "final_position": on_own.tolist(),
+            "fitness": score(on_own, DEFAULT_FITNESS),
+            "on_paper_body": {"final_position": on_paper.tolist(), "fitness": score(on_paper, DEFAULT_FITNESS)}}

@@ -14,9 +14,9 @@ from .checkpoint import CheckpointError
 from .evaluators import (DaskEvaluator, EvaluationError, Evaluator, ExecutorEvaluator, PoolEvaluator,
                          SerialEvaluator, WorkerDiedError, make_evaluator)
 from .ga import GeneticAlgorithm
-from .run import EvolutionResult, evolve
+from .run import EvolutionResult, evolve, load_result
 from .worlds import WORLDS, WorldError, WorldSpec
 
 __all__ = ["CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator", "EvolutionResult",
            "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "PoolEvaluator", "SerialEvaluator", "WORLDS",
-           "WorkerDiedError", "WorldError", "WorldSpec", "evolve", "make_evaluator"]
+           "WorkerDiedError", "WorldError", "WorldSpec", "evolve", "load_result", "make_evaluator"]

@@ -108,7 +108,8 @@ class PoolEvaluator(ExecutorEvaluator):
     """A pool of ``workers`` processes kept alive for the whole run, one world each.
 
     ``start_method`` "spawn" (default: safe beside threads and an open pybullet
-    client), "forkserver" or "fork".
+    client), "forkserver" or "fork". With "spawn", a script (not a notebook) must
+    start the run under ``if __name__ == "__main__":``, as for any process pool.
     """
 
     def __init__(self, spec: WorldSpec, workers: int = 2, start_method: str = "spawn", chunksize: int = 1):
@@ -153,7 +154,8 @@ class DaskEvaluator(Evaluator):
         return np.array([f for chunk in results for f in chunk], dtype=float)
 
     def __repr__(self) -> str:
-        return f"DaskEvaluator({self.spec.world}, {self.client.scheduler.address if self.client.scheduler else '?'})"
+        address = getattr(getattr(self.client, "scheduler", None), "address", "?")
+        return f"DaskEvaluator({self.spec.world}, {address})"
 
 
 def make_evaluator(spec: WorldSpec, workers: int = 1, client=None) -> Evaluator:

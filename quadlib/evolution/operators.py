@@ -18,6 +18,8 @@ What comes from where (REFERENCE-MODEL.md, "Genetic algorithm"):
 - ``point_mutation``: with probability ``rate`` one gene, chosen uniformly among
   all 26, is re-drawn uniformly in its bound (a fixed gene, like the frequency,
   is re-set to its value).
+
+Not the paper's, for comparison: ``gaussian_mutation`` (small steps on many genes).
 """
 
 from __future__ import annotations
@@ -120,8 +122,20 @@ def point_mutation(rng: np.random.Generator, genome, bounds: GeneBounds, rate: f
     return genome
 
 
+def gaussian_mutation(rng: np.random.Generator, genome, bounds: GeneBounds, rate: float,
+                      sigma: float = 0.1) -> np.ndarray:
+    """Not the paper's: each gene, with probability ``rate``, moves by N(0, (sigma * width)^2), clipped to its bound.
+
+    Fixed genes (zero width) never move. Draws 2 numbers per gene, always.
+    """
+    genome = np.array(genome, dtype=float)
+    hit = rng.random(genome.size) < rate
+    step = rng.normal(0.0, 1.0, genome.size) * sigma * bounds.width
+    return np.clip(np.where(hit, genome + step, genome), bounds.low, bounds.high)
+
+
 # Names a GAConfig can refer to (so a config stays plain JSON); a notebook may pass
 # its own function instead, or a "module:function" string.
 SELECTIONS = {"fitness_proportional": select_parents}
 CROSSOVERS = {"two_cut": two_cut_crossover}
-MUTATIONS = {"point": point_mutation}
+MUTATIONS = {"point": point_mutation, "gaussian": gaussian_mutation}

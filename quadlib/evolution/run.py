@@ -45,14 +45,14 @@ class EvolutionResult:
     best_fitness: float | None
     config: dict
     evaluations: int = 0  # simulated in this session (elites are not re-simulated)
-    elapsed_s: float = 0.0  # wall time of this session
-    # also: "wall_s", seconds since this session started at the end of each of its generations
-    extras: dict = field(default_factory=dict)
+    elapsed_s: float = 0.0  # wall time of this session, s
+    wall_s: list = field(default_factory=list)  # s since this session started, at the end of each generation
+    extras: dict = field(default_factory=dict)  # e.g. "command", "evaluator"
+
+    _FIELDS = ("history", "best_genome", "best_fitness", "config", "evaluations", "elapsed_s", "wall_s")
 
     def to_dict(self) -> dict:
-        return {"history": self.history, "best_genome": self.best_genome, "best_fitness": self.best_fitness,
-                "config": self.config, "evaluations": self.evaluations, "elapsed_s": self.elapsed_s,
-                **self.extras}
+        return {**{k: getattr(self, k) for k in self._FIELDS}, **self.extras}
 
     def save(self, path) -> None:
         write_json_atomic(path, self.to_dict())
@@ -60,8 +60,7 @@ class EvolutionResult:
     @classmethod
     def load(cls, path) -> "EvolutionResult":
         data = json.loads(Path(path).read_text())
-        known = {k: data.pop(k) for k in ("history", "best_genome", "best_fitness", "config",
-                                          "evaluations", "elapsed_s") if k in data}
+        known = {k: data.pop(k) for k in cls._FIELDS if k in data}
         return cls(**known, extras=data)
 
     @property
@@ -76,7 +75,8 @@ def _start(spec, config, seed, checkpoint, resume) -> GeneticAlgorithm:
     if checkpoint is None:
         raise ValueError("resume=True needs the checkpoint file to resume from")
     data = load_checkpoint(checkpoint)
-    check_settings(checkpoint, data["settings"], json.loads(json.dumps(run_settings(spec, config, seed))))
+    current = json.loads(json.dumps(run_settings(spec, config, seed)))  # as JSON has it: tuples become lists
+    check_settings(checkpoint, data["settings"], current)
     return GeneticAlgorithm.from_state(config, data["state"])
 
 
@@ -95,7 +95,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
            resume: bool = False, callback=None, stream=sys.stdout) -> EvolutionResult:
     """Run the GA until ``generations`` generations are evaluated.
 
-    spec: the world and fitness (default ``WorldSpec()``: 3D, |x| - |y|, 2500 steps).
+    spec: the world and fitness (default: the evaluator's, else ``WorldSpec()``: 3D, |x| - |y|, 2500 steps).
     config: the GA (default ``GAConfig()``: the paper's).
     seed: an int (or None for fresh entropy -- not reproducible, not resumable).
     evaluator: any ``Evaluator`` (left open); else one is made from ``workers`` /
@@ -104,7 +104,10 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     callback: ``callback(record, ga)`` after every generation (see ``progress``).
     stream: where the one-line-per-generation progress goes (None: silent).
     """
-    spec = spec if spec is not None else WorldSpec()
+    if spec is None:
+        spec = getattr(evaluator, "spec", None) or WorldSpec()
+    elif evaluator is not None and getattr(evaluator, "spec", spec) != spec:
+        raise ValueError(f"the evaluator evaluates {evaluator.spec}, not the run's {spec}: give one spec")
     config = config if config is not None else GAConfig()
     if int(generations) != generations or generations < 1:
         raise ValueError(f"generations must be a whole number >= 1, got {generations!r}")
@@ -141,5 +144,22 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
         history=ga.history, best_genome=[float(g) for g in ga.best_genome],
         best_fitness=best if math.isfinite(best) else None,
         config={**settings, "generations": generations, "frequency": config.frequency},
-        evaluations=evaluations, elapsed_s=time.perf_counter() - started,
-        extras={"wall_s": wall, "evaluator": repr(evaluator)})
+        evaluations=evaluations, elapsed_s=time.perf_counter() - started, wall_s=wall,
+        extras={"evaluator": repr(evaluator)})
+
+
+def load_result(name_or_path) -> EvolutionResult:
+    """A saved run: a JSON file, or the name of one shipped in ``data/evolved/`` (e.g. "paper_ga_trot_seed1")."""
+    path = Path(name_or_path)
+    if path.suffix == ".json" or path.exists():
+        if not path.exists():
+            raise FileNotFoundError(f"no evolution result at {path}")
+        return EvolutionResult.load(path)
+    from importlib import resources
+    shipped = resources.files("quadlib.data").joinpath("evolved")
+    target = shipped.joinpath(f"{name_or_path}.json")
+    if not target.is_file():
+        names = sorted(f.name[:-5] for f in shipped.iterdir() if f.name.endswith(".json")) if shipped.is_dir() else []
+        raise FileNotFoundError(f"no shipped evolution result {name_or_path!r}; shipped: {', '.join(names) or 'none'}")
+    with resources.as_file(target) as real:
+        return EvolutionResult.load(real)

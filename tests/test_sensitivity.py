@@ -1,0 +1,81 @@
+"""quadlib.sensitivity: seeded perturbations of body and ground, and the reproducible sweep."""
+
+import numpy as np
+import pytest
+
+from quadlib.gait import GaitError
+from quadlib.morphology import PAPER_BODY
+from quadlib.sensitivity import (DEFAULT_GROUND_FRICTION, PERTURBATIONS, Perturbation, draw_perturbation,
+                                 load_results, run_gait, summarise, sweep)
+from quadlib.world3d import World3D
+
+
+def test_a_perturbation_changes_only_its_own_fields_and_within_its_scale():
+    perturbation = draw_perturbation("mass", 0.01, np.random.default_rng(0))
+    body, physics = perturbation.apply()
+    for name in ("torso_mass", "prox_mass", "dist_mass"):
+        assert getattr(body, name) / getattr(PAPER_BODY, name) == pytest.approx(1, abs=0.01)
+        assert getattr(body, name) != getattr(PAPER_BODY, name)
+    assert body.prox_length == PAPER_BODY.prox_length and physics.ground_friction is None
+
+
+def test_a_friction_perturbation_scales_pybullets_default_ground_friction():
+    _, physics = Perturbation("friction", 0.1, {"ground_friction": 1.1}).apply()
+    assert physics.ground_friction == pytest.approx(1.1 * DEFAULT_GROUND_FRICTION)
+
+
+def test_the_default_friction_set_explicitly_gives_the_same_bits_as_leaving_it_unset():
+    body, physics = Perturbation("friction", 0.0, {"ground_friction": 1.0}).apply()
+    with World3D() as world:
+        unset = world.final_position("trot", steps=800)
+    with World3D(body, physics=physics) as world:
+        explicit = world.final_position("trot", steps=800)
+    assert unset.tobytes() == explicit.tobytes()
+
+
+def test_the_same_seed_draws_the_same_perturbation():
+    a = draw_perturbation("geometry", 0.05, np.random.default_rng(7))
+    b = draw_perturbation("geometry", 0.05, np.random.default_rng(7))
+    assert a == b and set(a.factors) == set(PERTURBATIONS["geometry"])
+
+
+def test_an_unknown_kind_and_a_bad_scale_are_named():
+    with pytest.raises(GaitError, match="unknown perturbation kind 'colour'"):
+        draw_perturbation("colour", 0.01, np.random.default_rng(0))
+    with pytest.raises(GaitError, match="scale"):
+        draw_perturbation("mass", 1.5, np.random.default_rng(0))
+
+
+def test_a_run_reports_distance_fitness_and_name():
+    record = run_gait("boogie")
+    assert record["distance"] == pytest.approx(np.hypot(record["x"], record["y"]))
+    assert record["abs_x_minus_abs_y"] == pytest.approx(abs(record["x"]) - abs(record["y"]))
+    assert record["name"] == "pronk"
+
+
+@pytest.fixture(scope="module")
+def tiny_sweep():
+    return sweep(["boogie"], n=2, kinds=["mass"], scales=[0.01], seed=3)
+
+
+def test_a_sweep_records_every_run_and_both_references(tiny_sweep):
+    assert len(tiny_sweep["runs"]) == 2
+    assert set(tiny_sweep["reference"]["boogie"]) == {"quadlib", "original_physics"}
+
+
+def test_a_sweep_is_the_same_in_parallel(tiny_sweep):
+    parallel = sweep(["boogie"], n=2, kinds=["mass"], scales=[0.01], seed=3, workers=2)
+    assert parallel["runs"] == tiny_sweep["runs"]
+
+
+def test_the_summary_has_one_row_per_gait_kind_and_scale(tiny_sweep):
+    (row,) = summarise(tiny_sweep)
+    assert (row["gait"], row["kind"], row["scale"], row["n"]) == ("boogie", "mass", 0.01, 2)
+    assert row["same_name"] == 1.0
+
+
+def test_the_committed_sweep_says_which_command_made_it():
+    results = load_results()
+    assert results["command"].startswith("python -m quadlib.sensitivity ")
+    assert len(results["runs"]) == (len(results["settings"]["gaits"]) * len(results["settings"]["kinds"])
+                                    * len(results["settings"]["scales"]) * results["settings"]["n"])

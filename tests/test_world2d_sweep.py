@@ -1,0 +1,77 @@
+"""quadlib.sweep2d: a gait's distance over a force x frequency grid in the 2D world, saved and shipped for notebook 02."""
+
+import numpy as np
+import pytest
+
+from quadlib import GaitError, load_gait
+from quadlib.sweep2d import Sweep, load_sweep, main, plot_sweep, sweep_force_frequency
+from quadlib.world2d import World2D
+
+STEPS = 400
+
+
+@pytest.fixture(scope="module")
+def small():
+    return sweep_force_frequency("trot", [1.0, 3.0], [0.06, 0.12, 0.18], steps=STEPS)
+
+
+def test_each_cell_is_one_run_with_force_and_frequency_replaced(small):
+    gait = load_gait("trot").with_gene("force", 3.0).with_gene("frequency", 0.18)
+    assert small.x.shape == (3, 2)
+    assert small.x[2, 1] == World2D().final_position(gait, steps=STEPS)[0]
+
+
+def test_the_best_cell_is_the_farthest(small):
+    best = small.best()
+    assert best["distance"] == np.abs(small.x).max()
+    assert abs(World2D().final_position(load_gait("trot").with_gene("force", best["force"])
+                                        .with_gene("frequency", best["frequency"]), steps=STEPS)[0]) == best["distance"]
+
+
+def test_two_workers_give_the_same_map(small):
+    assert np.array_equal(sweep_force_frequency("trot", [1.0, 3.0], [0.06, 0.12, 0.18], steps=STEPS, workers=2).x,
+                          small.x)
+
+
+def test_a_sweep_survives_a_round_trip_through_json(small, tmp_path):
+    again = load_sweep(small.save(tmp_path / "s.json"))
+    assert np.array_equal(again.x, small.x) and again.gait == small.gait and again.steps == STEPS
+
+
+def test_the_shipped_sweep_says_how_it_was_made():
+    shipped = load_sweep("nb02_sweep_trot")
+    assert shipped.command.startswith("python -m quadlib.sweep2d")
+    assert shipped.x.shape == (len(shipped.frequencies), len(shipped.forces))
+    assert shipped.gait == load_gait("trot")
+
+
+def test_the_shipped_sweep_matches_a_fresh_run():
+    shipped = load_sweep("nb02_sweep_trot")
+    i, j = 5, 7
+    gait = shipped.gait.with_gene("force", shipped.forces[j]).with_gene("frequency", shipped.frequencies[i])
+    assert World2D().final_position(gait, steps=shipped.steps)[0] == shipped.x[i, j]
+
+
+def test_the_heat_map_marks_the_published_gait(small):
+    from matplotlib.figure import Figure
+    ax = plot_sweep(small, ax=Figure().add_subplot())
+    assert ax.get_legend().get_texts()[0].get_text() == "trot as published"
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(forces=[], frequencies=[0.1]), "forces must be a non-empty list"),
+    (dict(forces=[-1.0], frequencies=[0.1]), "forces must be >= 0"),
+    (dict(forces=[1.0], frequencies=[float("nan")]), "frequencies must be a non-empty list of finite numbers"),
+])
+def test_bad_grids_are_named(kwargs, message):
+    with pytest.raises(GaitError, match=message):
+        sweep_force_frequency("trot", steps=STEPS, **kwargs)
+
+
+def test_the_command_line_writes_a_loadable_file(tmp_path, capsys):
+    out = tmp_path / "sweep.json"
+    assert main(["--gait", "boogie", "--forces", "1", "2", "2", "--frequencies", "0.04", "0.08", "2",
+                 "--steps", str(STEPS), "--out", str(out)]) == 0
+    saved = load_sweep(out)
+    assert isinstance(saved, Sweep) and saved.x.shape == (2, 2) and "--gait boogie" in saved.command
+    assert "farthest" in capsys.readouterr().out

@@ -16,7 +16,10 @@ Rows:
 - ``space step only``: ``cpSpaceStep`` on a settled walker with no control and
   no Python besides the loop: the bound on what any control code can reach.
 
-Each figure is the median of ``--repeats`` timings (and the best, in brackets).
+Each figure is the median of ``--repeats`` timings, with the best one, both in
+wall-clock time, and the median in CPU time of this process (``time.process_time``):
+on a machine shared with other jobs the wall clock also counts the time the
+process waited for a core, the CPU time does not.
 """
 
 from __future__ import annotations
@@ -35,21 +38,24 @@ from quadlib.gait import PAPER_GAITS, Gait
 from quadlib.world2d import EPISODE_STEPS, World2D
 
 
-def timed(fn, repeats: int) -> list[float]:
+def timed(fn, repeats: int) -> list[tuple[float, float]]:
+    """(wall, cpu) seconds of each of ``repeats`` calls."""
     out = []
     for _ in range(repeats):
-        start = time.perf_counter()
+        wall, cpu = time.perf_counter(), time.process_time()
         fn()
-        out.append(time.perf_counter() - start)
+        out.append((time.perf_counter() - wall, time.process_time() - cpu))
     return out
 
 
-def rate(steps: int, seconds: list[float]) -> tuple[float, float]:
-    """(median, best) steps per second."""
-    return steps / statistics.median(seconds), steps / min(seconds)
+def rate(steps: int, seconds: list[tuple[float, float]]) -> tuple[float, float, float]:
+    """(median, best) steps per wall-clock second, and the median per CPU second."""
+    wall = [w for w, _ in seconds]
+    cpu = [c for _, c in seconds]
+    return steps / statistics.median(wall), steps / min(wall), steps / statistics.median(cpu)
 
 
-def bench(repeats: int) -> list[tuple[str, float, float]]:
+def bench(repeats: int) -> list[tuple]:
     world = World2D()
     rows = []
     for name in PAPER_GAITS:
@@ -84,10 +90,10 @@ def main(argv=None):
     args = parser.parse_args(argv)
     print(f"python {platform.python_version()}, {platform.machine()}, repeats={args.repeats}")
     print()
-    print("| run | steps/s (median) | best |")
-    print("| --- | ---: | ---: |")
-    for label, median, best in bench(args.repeats):
-        print(f"| {label} | {median:,.0f} | {best:,.0f} |")
+    print("| run | steps/s, wall (median) | wall (best) | steps per CPU second (median) |")
+    print("| --- | ---: | ---: | ---: |")
+    for label, median, best, cpu in bench(args.repeats):
+        print(f"| {label} | {median:,.0f} | {best:,.0f} | {cpu:,.0f} |")
 
 
 if __name__ == "__main__":

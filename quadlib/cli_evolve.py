@@ -5,6 +5,7 @@
     python -m quadlib evolve --world 3d --frequency 0.12 --fitness abs_x_minus_abs_y \\
         --population 30 --generations 20 --seed 1 --workers 2 --out run.json \\
         [--checkpoint run.ckpt.json] [--resume] [--steps 2500] [--scheduler tcp://host:8786]
+        [--mutation point|gaussian] [--mutation-rate P]
 
 ``--out`` gets ``{"history": [...], "best_genome": [26 numbers], "best_fitness", "config", "command"}``;
 replay the best with ``python -m quadlib simulate run.json``. The option names are a contract.
@@ -19,6 +20,7 @@ import shlex
 import sys
 from pathlib import Path
 
+from .evolution.operators import MUTATIONS
 from .fitness import FITNESSES
 from .gait import GaitError
 
@@ -48,6 +50,19 @@ def _frequency(text: str) -> float:
     return value
 
 
+def _probability(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"expected a probability in [0, 1], got {text!r}")
+    return value
+
+
+DEFAULT_RATES = {"point": 0.01, "gaussian": 0.1}  # the paper's per-child rate; ours per gene
+
+
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Register ``evolve`` on the CLI's sub-parsers."""
     ev = subparsers.add_parser("evolve", help="evolve a gait with the paper's genetic algorithm",
@@ -64,6 +79,10 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                     help="processes evaluating in parallel (default 1: serial)")
     ev.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="evaluate on a Dask cluster instead (e.g. tcp://10.0.0.5:8786)")
+    ev.add_argument("--mutation", choices=tuple(MUTATIONS), default="point",
+                    help="mutation operator (default point: the paper's; gaussian: small steps, not the paper's)")
+    ev.add_argument("--mutation-rate", type=_probability, default=None,
+                    help="per child for point (default 0.01, the paper's), per gene for gaussian (default 0.1)")
     ev.add_argument("--steps", type=_whole(1), default=2500, help="simulation steps per evaluation (default 2500)")
     ev.add_argument("--out", required=True, type=Path, metavar="FILE", help="the result, JSON")
     ev.add_argument("--checkpoint", type=Path, default=None, metavar="FILE",
@@ -79,6 +98,8 @@ def command_line(args) -> str:
     words = ["python", "-m", "quadlib", "evolve", "--world", args.world, "--frequency", repr(args.frequency),
              "--fitness", args.fitness, "--population", str(args.population), "--generations",
              str(args.generations), "--seed", str(args.seed), "--steps", str(args.steps)]
+    if args.mutation != "point" or args.mutation_rate is not None:
+        words += ["--mutation", args.mutation, "--mutation-rate", repr(mutation_rate(args))]
     if args.workers is not None:
         words += ["--workers", str(args.workers)]
     if args.scheduler:
@@ -87,6 +108,10 @@ def command_line(args) -> str:
     if args.checkpoint is not None:
         words += ["--checkpoint", str(args.checkpoint)]
     return shlex.join(words)
+
+
+def mutation_rate(args) -> float:
+    return DEFAULT_RATES[args.mutation] if args.mutation_rate is None else args.mutation_rate
 
 
 def _error(message: str, status: int = EXIT_BAD_INPUT) -> int:
@@ -121,7 +146,8 @@ def run(args) -> int:
     try:
         spec = WorldSpec(world=args.world, steps=args.steps, fitness=args.fitness)
         spec.world_class()  # a world that is not there fails now, not in a worker
-        config = GAConfig.paper(frequency=args.frequency, population=args.population)
+        config = GAConfig.paper(frequency=args.frequency, population=args.population, mutation=args.mutation,
+                                mutation_rate=mutation_rate(args))
     except (WorldError, ConfigError, GaitError) as exc:
         return _error(str(exc))
     client = None

@@ -13,9 +13,9 @@ distance, the paper's fitness |x| - |y| and the name the gait classifier gives.
 Random draws come from ``numpy.random.default_rng([seed, gait, kind, scale])``:
 the same seed gives the same runs, in any order, serial or parallel.
 
-The committed sweep was made with (about 6 minutes on one core)::
+The committed sweep was made with (1080 perturbed runs, 7.5 minutes on one core of a busy machine)::
 
-    python -m quadlib.sensitivity --n 40 --out data/results/paper_sensitivity.json
+    python -m quadlib.sensitivity --n 30 --out data/results/paper_sensitivity.json
 """
 
 from __future__ import annotations
@@ -145,7 +145,7 @@ def _tasks(gaits, n, kinds, scales, seed):
     return tasks
 
 
-def sweep(gaits=PAPER_GAITS, n: int = 40, kinds=KINDS, scales=SWEEP_SCALES, seed: int = 0, workers: int = 1,
+def sweep(gaits=PAPER_GAITS, n: int = 30, kinds=KINDS, scales=SWEEP_SCALES, seed: int = 0, workers: int = 1,
           progress=None) -> dict:
     """Perturbed runs of each gait for each kind and scale, plus the unperturbed and original-physics runs.
 
@@ -216,7 +216,7 @@ def load_results(path=None) -> dict:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m quadlib.sensitivity", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--n", type=int, default=40, help="perturbed runs per gait, kind and scale (default 40)")
+    parser.add_argument("--n", type=int, default=30, help="perturbed runs per gait, kind and scale (default 30)")
     parser.add_argument("--scales", type=float, nargs="+", default=list(SWEEP_SCALES))
     parser.add_argument("--kinds", nargs="+", choices=KINDS, default=list(KINDS))
     parser.add_argument("--gaits", nargs="+", default=list(PAPER_GAITS))

@@ -301,7 +301,7 @@ def build_walker(morphology: Morphology, physics) -> Walker2D:
                 feet.append(shape)
             parent = body
     walker = Walker2D(space, torso, segments, servos, pivots, feet, torso_shape, ground, physics.time_step)
-    walker.hold()
+    walker.hold(physics.hold_torque)
     return walker
 
 

@@ -50,6 +50,7 @@ Recorded (``rollout``)
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import asdict, dataclass, fields
 from typing import Mapping
 
@@ -105,7 +106,7 @@ class Physics2D:
         positive = ("time_step", "spawn_height", "hold_torque")
         for f in fields(self):
             value = getattr(self, f.name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or math.isnan(value):
+            if isinstance(value, bool) or not isinstance(value, numbers.Real) or math.isnan(value):
                 raise GaitError(f"physics2d.{f.name} must be a number, got {value!r}")
             if f.name in positive and not value > 0:
                 raise GaitError(f"physics2d.{f.name} must be > 0, got {value!r}")

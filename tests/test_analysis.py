@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from quadlib.analysis import (MIN_COHERENCE, PHASE_TOLERANCE_DEG, SamplingError, SamplingWarning, analyse,
-                              classify, classify_rollout, contact_runs, contact_stride_frequency, coupling,
+                              classify_rollout, contact_runs, contact_stride_frequency, coupling,
                               duty_factors, locomotion, mechanical_work, recommended_sample_every,
                               stride_frequency, synthetic_rollout, touchdowns)
 from quadlib.analysis.footfalls import debounce
@@ -247,3 +247,18 @@ def test_torso_angles_of_a_pitched_torso():
     half = np.radians(10.0) / 2  # 10 deg about +y
     rollout.base_orientation[:] = [0.0, np.sin(half), 0.0, np.cos(half)]
     np.testing.assert_allclose(torso_angles_deg(rollout)[0], [0.0, 10.0, 0.0], atol=1e-9)
+
+
+def test_a_boogie_that_does_not_rock_fails_the_papers_claim():
+    from quadlib.analysis import paper_claims
+    still = synthetic_rollout("pronk", frequency=0.04, name="boogie")
+    (claim,) = paper_claims({"boogie": analyse(still)}, {"boogie": still})
+    assert claim["claim"] == "Boogie rocks in place" and claim["holds"] is False
+    assert "pitches through 0 deg" in claim["evidence"]
+
+
+def test_a_trot_with_lateral_pairs_in_opposition_holds_the_papers_trot_claim():
+    from quadlib.analysis import paper_claims
+    trot = synthetic_rollout("trot", name="trot")
+    (claim,) = paper_claims({"trot": analyse(trot)}, {"trot": trot})
+    assert claim["holds"] is True

@@ -74,7 +74,8 @@ def test_foot_positions_are_the_feet_of_leg_pose_for_every_sample():
     assert feet.shape == (5, 4, 3)
     for n in range(5):
         for k, leg in enumerate(LEGS):
-            np.testing.assert_allclose(feet[n, k], leg_pose(PAPER_BODY, leg, angles[n, 2 * k], angles[n, 2 * k + 1]).foot)
+            pose = leg_pose(PAPER_BODY, leg, angles[n, 2 * k], angles[n, 2 * k + 1])
+            np.testing.assert_allclose(feet[n, k], pose.foot)
 
 
 def test_an_unknown_leg_is_named():

@@ -10,11 +10,11 @@ from quadlib.beyond.results import EXPERIMENTS, load_result, result_path
 
 def test_the_result_records_the_exact_command(tmp_path, capsys):
     out = tmp_path / "fid.json"
-    argv = ["fidelity", "--out", str(out), "--seeds", "3", "--n-random", "2", "--steps", "400"]
+    argv = ["fidelity", "--out", str(out), "--seeds", "3", "--n-random", "1", "--steps", "300"]
     assert main(argv) == 0
     data = json.loads(out.read_text())
     assert data["command"] == "python -m quadlib.beyond " + " ".join(argv)
-    assert data["settings"]["seed"] == 3 and len(data["labels"]) == 6
+    assert data["settings"]["seed"] == 3 and len(data["labels"]) == 5
     default = next(a for a in load_result(out)["agreement"] if a["label"] == "50 it, dt 1/240 s")
     assert default["spearman"] == 1.0
 

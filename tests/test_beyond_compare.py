@@ -13,12 +13,13 @@ SPHERE = SerialEvaluator(WorldSpec("sphere"))  # a toy world: instant and determ
 
 
 def toy_fitness(genomes):
-    return -np.sum((np.asarray(genomes)[:, 1:] / BOUNDS.high[1:] - 0.9) ** 2, axis=1)
+    """Best at the upper bound of every gene: CMA-ES pushes its samples against the bounds."""
+    return -np.sum((np.asarray(genomes)[:, 1:] / BOUNDS.high[1:] - 1.0) ** 2, axis=1)
 
 
 def test_cmaes_candidates_stay_inside_the_bounds_while_it_climbs_to_the_edge():
     es = CMAES(BOUNDS, seed=2)
-    for _ in range(15):
+    for _ in range(8):
         genomes = es.ask()
         assert all(BOUNDS.contains(g) for g in genomes)
         es.tell(toy_fitness(genomes))

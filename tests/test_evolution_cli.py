@@ -51,6 +51,13 @@ def test_evolve_takes_the_other_fitnesses(tmp_path, fitness):
     assert status == 0 and json.loads(out.read_text())["config"]["world"]["fitness"] == fitness
 
 
+def test_the_mutation_can_be_swapped_and_is_recorded(tmp_path):
+    status, out = evolve_cli(tmp_path, "--quiet", "--mutation", "gaussian", "--mutation-rate", "0.2")
+    data = json.loads(out.read_text())
+    assert status == 0 and (data["config"]["ga"]["mutation"], data["config"]["ga"]["mutation_rate"]) == ("gaussian", 0.2)
+    assert "--mutation gaussian --mutation-rate 0.2" in data["command"]
+
+
 def test_two_workers_write_the_serial_result(tmp_path):
     _, serial = evolve_cli(tmp_path, "--quiet")
     history = json.loads(serial.read_text())["history"]
@@ -85,6 +92,7 @@ BAD_ARGUMENTS = {
     "resume of a missing checkpoint": (["--resume", "--checkpoint", "/nonexistent/c.json"], "no checkpoint"),
     "workers and scheduler": (["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "not both"),
     "seed not a number": (["--seed", "one"], "--seed"),
+    "mutation rate above 1": (["--mutation-rate", "2"], "--mutation-rate"),
 }
 
 

@@ -56,6 +56,17 @@ def test_the_fast_path_and_the_rollout_end_at_the_same_bits(world):
         world.rollout(gait, steps=SHORT, sample_every=7).final_position.tobytes()
 
 
+def test_the_fast_loop_matches_pymunks_public_api_bit_for_bit(world):
+    gait = load_gait("trot")
+    walker = world.settled()
+    walker.track(gait.force)
+    for target in gait.targets(np.arange(SHORT - SETTLE_STEPS)):
+        walker.set_targets(target)
+        walker.space.step(walker.dt)
+    x, y = walker.torso.position
+    assert np.array([x, 0.0, y]).tobytes() == world.final_position(gait, steps=SHORT).tobytes()
+
+
 def test_another_process_gets_the_same_bits(world):
     code = ("from quadlib.world2d import World2D; from quadlib import load_gait; "
             f"print(World2D().final_position(load_gait('trot'), steps={SHORT}).tobytes().hex())")
@@ -128,6 +139,13 @@ def test_all_four_feet_and_nothing_else_touch_the_ground_when_standing(world):
     walker = world.settled()
     feet, torso = walker.touching()
     assert feet == [True, True, True, True] and torso is False
+
+
+def test_the_settle_phase_holds_the_joints_with_the_hold_torque():
+    held = World2D().settled()
+    weak = World2D(physics=Physics2D(hold_torque=0.01)).settled()
+    assert np.abs(held.joint_angles()).max() < np.radians(0.5)
+    assert np.abs(weak.joint_angles()).max() > np.radians(10)  # 0.01 N*m cannot carry the body: the legs fold
 
 
 def test_standing_still_keeps_the_torso_where_it_settled(world):
@@ -205,6 +223,17 @@ def test_torques_are_signed_and_within_the_gaits_force():
     assert rollout.extras["torques_signed"]
     assert np.abs(rollout.joint_torques).max() <= 0.5 * (1 + 1e-9)
     assert rollout.joint_torques[1, 0] == pytest.approx(0.5)  # saturated, pushing towards +20 deg
+
+
+def test_signed_torques_have_the_magnitude_pymunk_reports(world):
+    from quadlib.walker2d import TorqueReader
+
+    walker = world.settled()
+    walker.track(2.0)
+    walker.set_targets(np.radians([20, -10, 5, 0, -20, 10, 0, 5]))
+    walker.space.step(walker.dt)
+    expected = [servo.impulse / walker.dt for servo in walker.servos]
+    assert np.abs(TorqueReader(walker)()) == pytest.approx(expected, rel=1e-12)
 
 
 def test_a_body_that_ends_upside_down_is_flagged_as_fallen(world):

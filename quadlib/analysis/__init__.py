@@ -17,7 +17,7 @@ from .coupling import (LEG_PAIRS, MIN_AMPLITUDE, MIN_COHERENCE, PATTERN_DESCRIPT
 from .footfalls import contact_runs, contact_stride_frequency, duty_factors, rollout_duty_factors, touchdowns
 from .frequency import StrideFrequency, stride_frequency
 from .locomotion import Locomotion, cost_of_transport, locomotion, mechanical_work, torso_angles_deg
-from .report import PAPER_CLAIMS, GaitAnalysis, analyse, format_summary, paper_comparison
+from .report import PAPER_CLAIMS, GaitAnalysis, analyse, format_summary, paper_claims, paper_comparison
 from .sampling import (MIN_SAMPLES_PER_CYCLE, TRANSIENT_STEPS, SamplingError, SamplingWarning,
                        recommended_sample_every, require_sampling, samples_per_cycle)
 from .signals import SIGNALS, leg_signals

@@ -33,8 +33,10 @@ Naming
     can match. It answers ``"none"`` instead when the evidence is weak: a leg whose
     rhythm amplitude is below ``MIN_AMPLITUDE`` for the signal (it barely moves at
     the commanded frequency), a pair whose coherence is below ``MIN_COHERENCE``
-    (0.5), or no pattern within tolerance. The thresholds are our choices, fixed
-    in advance; they were not tuned to the paper's names.
+    (0.5), or no pattern within tolerance. The thresholds are our choices: round
+    values from the patterns' geometry, not tuned to the paper's names. (The
+    paper's Trot passes the 45 deg tolerance by 3 deg: a stricter one would call
+    it none; the report says so with the worst pair's error.)
 """
 
 from __future__ import annotations

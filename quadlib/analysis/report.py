@@ -10,11 +10,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..gait import LEGS, hz
-from .coupling import Coupling, GaitName, classify, coupling
+import numpy as np
+
+from ..gait import LEGS
+from .coupling import PHASE_TOLERANCE_DEG, Coupling, GaitName, classify, coupling
 from .footfalls import rollout_duty_factors
 from .frequency import StrideFrequency, stride_frequency
-from .locomotion import GRAVITY, Locomotion, locomotion
+from .locomotion import GRAVITY, Locomotion, locomotion, torso_angles_deg
 from .sampling import TRANSIENT_STEPS
 
 # gait -> (the paper's title, the pattern its name and description imply, the paper's words)
@@ -89,5 +91,44 @@ def format_summary(analyses: dict) -> str:
     return "\n".join(lines)
 
 
-def commanded_hz(rollout) -> float:
-    return hz(rollout.gait.frequency, 1.0 / rollout.dt)
+BOOGIE_MAX_TRAVEL = 0.1  # m: "rocks in place" means ending within this of the start (our choice)
+BOOGIE_MIN_PITCH = 10.0  # deg of torso pitch range: "visibly rocks" (our choice)
+
+
+def paper_claims(analyses: dict, rollouts: dict) -> list[dict]:
+    """The paper's claims about its gaits (REFERENCE-MODEL.md), each with ``holds`` and the measured evidence.
+
+    ``analyses`` and ``rollouts`` are keyed by gait name (boogie, pacing, trot,
+    speed_boat); a claim whose gait is missing is left out. Thresholds: the Boogie
+    ends within 0.1 m and pitches through more than 10 deg; "together" means both
+    lateral pairs within the classifier's 45 deg of 0, "in opposition" within 45
+    deg of 180.
+    """
+    rows = []
+
+    def lateral(name):
+        cp = analyses[name].coupling
+        return [cp.pair(a, b).phase_diff_deg for a, b in (("LH", "LF"), ("RH", "RF"))]
+
+    if "boogie" in analyses:
+        m, pitch = analyses["boogie"].motion, torso_angles_deg(rollouts["boogie"])[:, 1]
+        rows.append({"claim": "Boogie rocks in place",
+                     "holds": bool(m.distance < BOOGIE_MAX_TRAVEL and np.ptp(pitch) > BOOGIE_MIN_PITCH),
+                     "evidence": f"ends {m.distance:.3f} m from the start; the torso pitches through "
+                                 f"{np.ptp(pitch):.0f} deg"})
+    if "pacing" in analyses:
+        left, right = lateral("pacing")
+        rows.append({"claim": "Pacing: front and hind legs move at about the same time",
+                     "holds": bool(max(abs(left), abs(right)) <= PHASE_TOLERANCE_DEG),
+                     "evidence": f"LH-LF {left:.0f} deg, RH-RF {right:.0f} deg apart"})
+    if "trot" in analyses:
+        left, right = lateral("trot")
+        rows.append({"claim": "Trot: the hind legs move forward while the front legs move back",
+                     "holds": bool(min(abs(left), abs(right)) >= 180 - PHASE_TOLERANCE_DEG),
+                     "evidence": f"LH-LF {left:.0f} deg, RH-RF {right:.0f} deg apart"})
+    if "speed_boat" in analyses and len(analyses) > 1:
+        distance = {name: a.motion.distance for name, a in analyses.items()}
+        rows.append({"claim": "Speed Boat goes farthest",
+                     "holds": max(distance, key=distance.get) == "speed_boat",
+                     "evidence": ", ".join(f"{name} {d:.2f} m" for name, d in distance.items())})
+    return rows

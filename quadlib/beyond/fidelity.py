@@ -116,14 +116,16 @@ def measure(settings, genomes, default_steps: int = EPISODE_STEPS, stream=sys.st
             world.close()
     n = max(len(genomes), 1)
     return [{"setting": s.to_dict(), "steps": s.steps(default_steps), "fitness": fitness[i].tolist(),
-             "wall_s_per_eval": float(wall[i] / n), "cpu_s_per_eval": float(cpu[i] / n)} for i, s in enumerate(settings)]
+             "wall_s_per_eval": float(wall[i] / n), "cpu_s_per_eval": float(cpu[i] / n)}
+            for i, s in enumerate(settings)]
 
 
 def _setting_of(row) -> Fidelity:
     return Fidelity(row["setting"]["solver_iterations"], row["setting"]["time_step"])
 
 
-def agreement(rows: list[dict], reference: Fidelity = DEFAULT, walker_threshold: float = WALKER_THRESHOLD) -> list[dict]:
+def agreement(rows: list[dict], reference: Fidelity = DEFAULT,
+              walker_threshold: float = WALKER_THRESHOLD) -> list[dict]:
     """Each setting against the reference: Spearman correlation, speed-up, typical fitness change.
 
     ``spearman_walkers`` uses only the genomes that move at least

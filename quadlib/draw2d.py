@@ -203,8 +203,9 @@ def frames(rollout, fps: float = 20.0, speed: float = 1.0, width: float = 1.0, s
     ax = fig.add_axes((0, 0, 1, 1))
     ax.set_axis_off()
     xs = poses[chosen, 0, 0]
+    xs = xs[np.isfinite(xs)] if np.isfinite(xs).any() else np.zeros(1)  # a run that blew up: keep the ground
     scene = Scene(ax, rollout.extras["geometry"], rollout.extras["body_names"],
-                  ground=(float(np.nanmin(xs)) - width, float(np.nanmax(xs)) + width))
+                  ground=(float(xs.min()) - width, float(xs.max()) + width))
     label = ax.text(0.01, 0.95, "", transform=ax.transAxes, fontsize=8, va="top")
     aspect = size[1] / size[0]
     out = []
@@ -267,7 +268,8 @@ def filmstrip(rollout, count: int = 8, start: int | None = None, stop: int | Non
             pose[:, 0] += k * spread
         shifted.append(pose)
     xs = np.array([p[0, 0] for p in shifted])
-    lo, hi = float(np.nanmin(xs)) - 0.3, float(np.nanmax(xs)) + 0.3
+    xs = xs[np.isfinite(xs)] if np.isfinite(xs).any() else np.zeros(1)
+    lo, hi = float(xs.min()) - 0.3, float(xs.max()) + 0.3
     for k, (i, pose) in enumerate(zip(chosen, shifted)):
         alpha = 0.25 + 0.75 * (k + 1) / count
         scene = Scene(ax, geometry, names, alpha=alpha, ground=(lo, hi) if k == 0 else None)

@@ -149,8 +149,8 @@ def plot_sweep(sweep: Sweep, ax=None, mark_gait: bool = True, vmax: float | None
     ax.set_xlabel("force: motor torque limit (N·m)")
     ax.set_ylabel("frequency (rad/step)")
     seconds = sweep.steps / 240
-    ax.set_title(f"{sweep.gait.name or 'gait'} in 2D: distance after {seconds:.1f} s "
-                 f"({len(sweep.frequencies)} x {len(sweep.forces)} runs)")
+    ax.set_title(f"{sweep.gait.name or 'gait'} in 2D: distance after {sweep.steps} steps ({seconds:.1f} s), "
+                 f"{sweep.x.size} runs", fontsize="medium")
     return ax
 
 

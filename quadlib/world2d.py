@@ -44,7 +44,10 @@ Recorded (``rollout``)
     ``extras``: ``segment_poses`` (n, 9, 3) x, y (up), angle of each body
     (``BODY_NAMES`` order: torso, then the segments in paper joint order),
     ``geometry`` (each body's outline, for ``quadlib.draw2d``), ``torso_contact``,
-    ``torques_signed`` and ``morphology``.
+    ``torques_signed``, ``morphology`` and ``physics``. ``fell``: the torso ends
+    upside down (its up axis below the horizontal); ``nonfinite``: a pose became
+    NaN or inf (the fitnesses are then NaN). The fast path returns whatever the
+    final position is, NaN included.
 """
 
 from __future__ import annotations
@@ -77,8 +80,10 @@ class Physics2D:
     - ``time_step``, ``gravity``: as the 3D world (1/240 s, -10 m/s^2).
     - ``ground_friction``: pybullet's default plane friction (0.5); segments carry
       the URDF's 1.0 and pymunk multiplies the two, as Bullet does.
-    - ``iterations``: pymunk's solver iterations (its default 10; Bullet uses 50,
-      but 10 converge these 17 joints and keep a step near 6 us).
+    - ``iterations``: pymunk's solver iterations (its default 10; pybullet uses
+      50). More iterations shift the chaotic gaits' distances (Trot: 0.3 m at 10,
+      1.5 m at 50; Boogie and Pacing barely move) but not the picture, and 10
+      keep a step near 5 us.
     - ``collision_slop``: overlap allowed before contacts push, m. pymunk's
       default (0.1) is meant for pixels: 0.5 mm here.
     - ``collision_bias``: pymunk's default (10% of an overlap fixed per 1/60 s).

@@ -118,3 +118,11 @@ def test_a_saved_result_loads_back(tmp_path):
     again = load_result(tmp_path / "run.json")
     assert again.history == result.history and again.best_genome == result.best_genome
     assert again.config == json.loads(json.dumps(result.config))
+
+
+def test_the_shipped_reference_run_replays_to_its_best_fitness():
+    result = load_result("paper_ga_trot_seed1")
+    spec = WorldSpec.from_dict(result.config["world"])
+    assert result.config["seed"] == 1 and result.config["ga"]["population"] == 30
+    assert result.extras["command"].startswith("python -m quadlib evolve --world 3d --frequency 0.12")
+    assert spec.score(spec.build().final_position(result.best_genome, steps=spec.steps)) == result.best_fitness

@@ -1,0 +1,53 @@
+"""Random search as the GA's baseline, at equal numbers of evaluations."""
+
+import numpy as np
+import pytest
+
+from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
+from quadlib.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves, random_search,
+                                 summary)
+
+SPHERE = WorldSpec("sphere")
+
+
+def test_best_so_far_is_a_running_maximum_that_skips_nan():
+    assert best_so_far([1.0, np.nan, 0.5, 2.0]).tolist() == [1.0, 1.0, 1.0, 2.0]
+
+
+def test_random_search_draws_the_gas_first_generation_with_the_same_seed():
+    config = GAConfig.paper()
+    with SerialEvaluator(SPHERE) as evaluator:
+        rs = random_search(evaluator, config.bounds, 40, seed=3)
+    assert np.array_equal(rs.genomes[:30], GeneticAlgorithm(config, seed=3).ask())
+
+
+def test_random_search_keeps_the_best_genome_and_its_fitness():
+    with SerialEvaluator(SPHERE) as evaluator:
+        rs = random_search(evaluator, GAConfig.paper().bounds, 50, seed=1)
+        assert rs.best_fitness == rs.fitness.max() == evaluator.evaluate([rs.best_genome])[0]
+
+
+def test_random_search_refuses_a_non_whole_budget():
+    with pytest.raises(ValueError, match="whole number"):
+        random_search(SerialEvaluator(SPHERE), GAConfig.paper().bounds, 2.5, seed=1)
+
+
+def test_the_ga_uses_its_population_then_all_but_the_elites_each_generation():
+    assert ga_evaluations(GAConfig.paper(), 3) == 30 + 28 + 28
+
+
+def test_history_curves_count_cumulative_evaluations():
+    result = evolve(SPHERE, GAConfig.paper(), generations=3, seed=1, stream=None)
+    assert history_curves(result.history)["evaluations"] == [30, 58, 86]
+
+
+def test_compare_with_random_gives_random_search_the_gas_evaluations():
+    comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=4, seeds=[1, 2], stream=None)
+    for run in comparison["runs"]:
+        assert run["random"]["evaluations"] == run["ga"]["evaluations"]
+    assert [row["evaluations"] for row in summary(comparison)] == [ga_evaluations(GAConfig.paper(), 4)] * 2
+
+
+def test_the_ga_beats_random_search_on_the_toy_sphere():
+    comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=30, seeds=[1], stream=None)
+    assert summary(comparison)[0]["winner"] == "GA"

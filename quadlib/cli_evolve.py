@@ -120,11 +120,10 @@ def _error(message: str, status: int = EXIT_BAD_INPUT) -> int:
 
 
 def _check_writable(path: Path, what: str) -> str | None:
-    folder = path.parent if str(path.parent) else Path(".")
     if path.is_dir():
         return f"{what} {path} is a folder, not a file"
-    if folder.exists() and not folder.is_dir():
-        return f"{what} {path}: {folder} is not a folder"
+    if path.parent.exists() and not path.parent.is_dir():
+        return f"{what} {path}: {path.parent} is not a folder"
     return None
 
 
@@ -141,8 +140,6 @@ def run(args) -> int:
         problem = path is not None and _check_writable(path, what)
         if problem:
             return _error(problem)
-    if args.resume and not args.checkpoint.exists():
-        return _error(f"--resume: no checkpoint at {args.checkpoint}")
     try:
         spec = WorldSpec(world=args.world, steps=args.steps, fitness=args.fitness)
         spec.world_class()  # a world that is not there fails now, not in a worker

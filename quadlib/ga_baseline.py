@@ -143,7 +143,10 @@ def summary(comparison: dict) -> list[dict]:
 
 
 def load_comparison(name_or_path) -> dict:
-    """A saved comparison: a JSON file, or the name of one shipped in ``data/results`` (e.g. ``"nb03_ga_vs_random_2d"``)."""
+    """A saved comparison: a JSON file, or the name of one shipped in ``data/results``.
+
+    E.g. ``load_comparison("nb03_ga_vs_random_2d")``, notebook 03's.
+    """
     path = Path(name_or_path)
     if path.suffix == ".json" and path.exists():
         return json.loads(path.read_text())

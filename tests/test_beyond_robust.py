@@ -66,3 +66,14 @@ def test_friction_changes_where_a_gait_ends():
                                 STEPS)
     assert not np.allclose(low, high)
     assert PAPER_BODY.torso_mass == 0.3  # the perturbation made copies, not changes
+
+
+def test_the_held_out_report_scores_each_gait_in_every_world_and_in_the_paper_world():
+    from quadlib.beyond.robust import held_out_report
+
+    perts = draw_perturbations(np.random.default_rng(2), 2)
+    report = held_out_report({"trot": load_gait("trot")}, perts, steps=STEPS)["trot"]
+    with World3D() as world:
+        x, y, _ = world.final_position("trot", steps=STEPS)
+    assert report["nominal_fitness"] == abs(x) - abs(y)
+    assert len(report["fitness"]) == 2 and report["fitness_summary"]["n"] == 2

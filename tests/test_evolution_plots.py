@@ -1,9 +1,6 @@
 """The GA's pictures: selection odds, the crossover diagram, swap probabilities, fitness curves."""
 
 import matplotlib
-
-matplotlib.use("Agg")
-
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest

@@ -140,11 +140,16 @@ class CoevolutionTask:
         return score(world.final_position(gait, steps=self.steps), self.fitness), int(built)
 
 
-def describe_body(morphology: Morphology) -> dict:
-    """The evolved body's genes as a small plain dict (for tables and JSON)."""
+def describe_body(morphology: Morphology, digits: int | None = None) -> dict:
+    """The evolved body's genes, total mass (kg) and foot depth (m) as a small plain dict (for tables and JSON).
+
+    ``digits`` rounds the numbers (for reading); None keeps them exact.
+    """
     data = {g.field: getattr(morphology, g.field) for g in BODY_GENES}
     data["total_mass"] = float(morphology.total_mass)
     data["foot_depth"] = float(morphology.foot_depth)
+    if digits is not None:
+        data = {k: round(v, digits) if isinstance(v, float) else v for k, v in data.items()}
     return data
 
 

@@ -20,7 +20,7 @@ def curves_by_label(runs: list[dict]) -> dict[str, np.ndarray]:
     return {label: np.array(curves) for label, curves in out.items()}
 
 
-def plot_best_so_far(runs: list[dict], ax=None, colors=None):
+def plot_best_so_far(runs: list[dict], ax=None, colors=None, ylabel: str = "best fitness so far, |x| - |y| (m)"):
     """Median best-so-far fitness over seeds against evaluations, with the min-max band over seeds."""
     ax = ax or plt.subplots(figsize=(7, 4), layout="constrained")[1]
     for i, (label, curves) in enumerate(curves_by_label(runs).items()):
@@ -29,8 +29,8 @@ def plot_best_so_far(runs: list[dict], ax=None, colors=None):
         color = (colors or {}).get(label, f"C{i}")
         ax.plot(x, s["median"], color=color, label=f"{label} (median of {len(curves)})")
         ax.fill_between(x, s["low"], s["high"], color=color, alpha=0.2, linewidth=0)
-    ax.set_xlabel("evaluations (simulations of 2500 steps)")
-    ax.set_ylabel("best fitness so far, |x| - |y| (m)")
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel(ylabel)
     ax.legend(loc="lower right")
     ax.grid(alpha=0.3)
     return ax
@@ -55,23 +55,33 @@ def plot_held_out(held_out: dict, key: str = "fitness", ax=None):
                 label="in the paper's world" if i == 0 else None)
     ax.set_xticks(range(len(names)), names)
     ax.set_ylabel({"fitness": "|x| - |y| (m)", "distance": "distance from the start (m)"}.get(key, key))
-    ax.legend(loc="upper left")
+    ax.legend(loc="upper right")
     ax.grid(alpha=0.3, axis="y")
     return ax
+
+
+FIDELITY_MARKERS = {"solver iterations (1/240 s)": ("s", "C0"), "time step (50 iterations)": ("^", "C1")}
 
 
 def plot_fidelity(agreement: list[dict], ax=None, key: str = "spearman", speed: str = "speedup_cpu"):
     """Each setting as a point: speed-up over the default (x, log) against rank agreement with it (y)."""
     ax = ax or plt.subplots(figsize=(7, 4.5), layout="constrained")[1]
     for row in agreement:
-        marker = "s" if "1/240" in row["label"] else "^"
-        ax.plot(row[speed], row[key], marker, markersize=8, color="C0" if marker == "s" else "C1")
-        ax.annotate(row["label"], (row[speed], row[key]), textcoords="offset points", xytext=(5, 4), fontsize=8)
+        marker, color = FIDELITY_MARKERS["solver iterations (1/240 s)" if "1/240" in row["label"]
+                                         else "time step (50 iterations)"]
+        ax.plot(row[speed], row[key], marker, markersize=8, color=color)
+        ax.annotate(row["label"], (row[speed], row[key]), textcoords="offset points", xytext=(6, -3), fontsize=8)
+    for label, (marker, color) in FIDELITY_MARKERS.items():
+        ax.plot([], [], marker, color=color, label=label)
     ax.set_xscale("log")
+    ticks = [0.5, 0.75, 1, 1.5, 2, 3, 4]
+    ax.set_xticks(ticks, [f"{t:g}x" for t in ticks])
+    ax.minorticks_off()
     ax.set_xlabel(f"speed-up over the default ({'CPU' if speed.endswith('cpu') else 'wall'} time per evaluation)")
     ax.set_ylabel("Spearman correlation with the default")
     ax.axhline(1.0, color="0.6", lw=0.8)
     ax.axhline(0.0, color="0.6", lw=0.8, ls=":")
+    ax.legend(loc="center right")
     ax.grid(alpha=0.3)
     return ax
 

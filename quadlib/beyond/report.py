@@ -43,13 +43,13 @@ def coevolve_table(result: dict) -> str:
 
 
 def robust_table(result: dict) -> str:
-    """Per gait: fitness in the paper's world and over the held-out worlds."""
+    """Per gait: fitness (|x| - |y|, m) in the paper's world and over the held-out worlds, and distance (m)."""
     lines = [f"{'gait':>11}  {'paper world':>11}  {'held-out mean':>13}  {'std':>5}  {'min':>6}  {'max':>6}  "
-             f"{'mean distance':>13}"]
+             f"{'distance: mean':>14}  {'std':>5}"]
     for name, entry in result["held_out"].items():
         s, d = entry["fitness_summary"], entry["distance_summary"]
         lines.append(f"{name:>11}  {_f(entry['nominal_fitness']):>11}  {_f(s['mean']):>13}  {_f(s['std']):>5}  "
-                     f"{_f(s['min']):>6}  {_f(s['max']):>6}  {_f(d['mean']):>13}")
+                     f"{_f(s['min']):>6}  {_f(s['max']):>6}  {_f(d['mean']):>14}  {_f(d['std']):>5}")
     return "\n".join(lines)
 
 

@@ -32,7 +32,7 @@ from ..evolution import GAConfig, GeneticAlgorithm
 from ..fitness import DEFAULT_FITNESS
 from ..gait import Gait, as_gait, load_gait
 from ..morphology import PAPER_BODY, Morphology
-from ..world3d import EPISODE_STEPS, PAPER_PHYSICS, Physics
+from ..world3d import EPISODE_STEPS, PAPER_PHYSICS, Physics, World3D
 from .budget import run_budget
 from .scoring import score
 from .stats import summary
@@ -69,6 +69,10 @@ class Perturbation:
     def to_dict(self) -> dict:
         return {k: float(v) for k, v in vars(self).items()}
 
+    def __str__(self) -> str:
+        return (f"friction {self.ground_friction:.4g}, masses x{self.torso_mass_scale:.4g} torso, "
+                f"x{self.prox_mass_scale:.4g} thighs, x{self.dist_mass_scale:.4g} shins")
+
 
 NOMINAL = Perturbation()  # the paper's world (friction set explicitly to its default)
 
@@ -88,12 +92,22 @@ def draw_perturbations(rng: np.random.Generator, k: int, ranges: dict | None = N
 
 def final_positions(gait, perturbations, steps: int = EPISODE_STEPS) -> np.ndarray:
     """Final (x, y, z) of one gait in each perturbed world, m: shape (k, 3)."""
-    gait = as_gait(gait)
-    out = []
-    for pert in perturbations:
-        world, _ = world_for(pert.morphology(), pert.physics(), max_worlds=max(8, len(perturbations)))
-        out.append(world.final_position(gait, steps=steps))
-    return np.array(out)
+    return final_positions_many([gait], perturbations, steps)[0]
+
+
+def final_positions_many(gaits, perturbations, steps: int = EPISODE_STEPS) -> np.ndarray:
+    """Final (x, y, z) of each gait in each perturbed world, m: shape (gaits, k, 3).
+
+    World by world: each is built, runs every gait and is closed, so only one
+    pybullet client (about 35 MB) is alive at a time, however many worlds.
+    """
+    gaits = [as_gait(g) for g in gaits]
+    out = np.empty((len(gaits), len(perturbations), 3))
+    for j, pert in enumerate(perturbations):
+        with World3D(pert.morphology(), physics=pert.physics()) as world:
+            for i, gait in enumerate(gaits):
+                out[i, j] = world.final_position(gait, steps=steps)
+    return out
 
 
 @dataclass(frozen=True)
@@ -116,12 +130,12 @@ class RobustTask:
 
 def held_out_report(gaits: dict, perturbations, steps: int = EPISODE_STEPS) -> dict:
     """For each named gait: its fitness and distance on every held-out world, and their summaries."""
+    positions = final_positions_many(list(gaits.values()), tuple(perturbations) + (NOMINAL,), steps)
     report = {}
-    for name, gait in gaits.items():
-        pos = final_positions(gait, perturbations, steps)
+    for name, gait, pos in zip(gaits, gaits.values(), positions):
+        nominal, pos = pos[-1], pos[:-1]
         fitness = [score(p, DEFAULT_FITNESS) for p in pos]
         distance = np.hypot(pos[:, 0], pos[:, 1])
-        nominal = final_positions(gait, [NOMINAL], steps)[0]
         report[name] = {"genes": as_gait(gait).to_vector(), "final_positions": pos.tolist(), "fitness": fitness,
                         "distance": distance.tolist(), "fitness_summary": summary(fitness),
                         "distance_summary": summary(distance), "nominal_final_position": nominal.tolist(),

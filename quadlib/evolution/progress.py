@@ -2,7 +2,7 @@
 
 A line reads::
 
-    gen  3 ( 4/20)  best    2.418  mean   0.3071  28 evals  13.1 evals/s  ETA 0:00:36
+    gen  3 ( 4/20)  best    2.418  mean   0.3071  28 evals  13.1 evals/s  elapsed 0:00:09  ETA 0:00:36
 
 (``gen`` is the history's 0-based generation, then how many of the run's are done.)
 
@@ -25,12 +25,13 @@ def _fmt(value) -> str:
 
 def format_line(record: dict, generations: int) -> str:
     eta = datetime.timedelta(seconds=round(record["eta_s"])) if record.get("eta_s") is not None else "?"
+    elapsed = datetime.timedelta(seconds=round(record.get("elapsed_s", 0)))
     nonfinite = f"  {record['nonfinite']} non-finite" if record.get("nonfinite") else ""
     width = len(str(generations))
     g = record["generation"]
     return (f"gen {g:>{width}} ({g + 1:>{width}}/{generations})  best {_fmt(record['best_fitness'])}  "
             f"mean {_fmt(record['mean_fitness'])}  {record['evaluations']} evals  "
-            f"{record['evals_per_s']:.1f} evals/s  ETA {eta}{nonfinite}")
+            f"{record['evals_per_s']:.1f} evals/s  elapsed {elapsed}  ETA {eta}{nonfinite}")
 
 
 class Progress:

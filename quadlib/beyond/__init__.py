@@ -8,7 +8,8 @@
 - ``stats``: ranks, Spearman's correlation, best-so-far curves and their spread.
 - ``budget``: any ask/tell optimiser for a fixed number of evaluations.
 - ``tasks``: evaluators for genomes that need their own worlds (process pools welcome).
-- ``results``: the saved JSON results; ``plots``: the notebook's figures.
+- ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
+- ``plots`` and ``report``: the notebook's figures and text tables; ``scoring``: a fitness of a final position.
 
 Run the long experiments with ``python -m quadlib.beyond <experiment> --out FILE``.
 """

@@ -40,24 +40,21 @@ def _whole(minimum: int):
     return parse
 
 
-def _frequency(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of rad/step, got {text!r}") from None
-    if not (math.isfinite(value) and value > 0):
-        raise argparse.ArgumentTypeError(f"expected a positive number of rad/step, got {text!r}")
-    return value
+def _real(accept, expected: str):
+    """An argparse type: a float for which ``accept(value)`` holds, else "expected <expected>"."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not accept(value):
+            raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}")
+        return value
+    return parse
 
 
-def _probability(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
-    if not 0.0 <= value <= 1.0:
-        raise argparse.ArgumentTypeError(f"expected a probability in [0, 1], got {text!r}")
-    return value
+_frequency = _real(lambda v: math.isfinite(v) and v > 0, "a positive number of rad/step")
+_probability = _real(lambda v: 0.0 <= v <= 1.0, "a probability in [0, 1]")
 
 
 DEFAULT_RATES = {"point": 0.01, "gaussian": 0.1}  # the paper's per-child rate; ours per gene

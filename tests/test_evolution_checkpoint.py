@@ -126,3 +126,13 @@ def test_the_shipped_reference_run_replays_to_its_best_fitness():
     assert result.config["seed"] == 1 and result.config["ga"]["population"] == 30
     assert result.extras["command"].startswith("python -m quadlib evolve --world 3d --frequency 0.12")
     assert spec.score(spec.build().final_position(result.best_genome, steps=spec.steps)) == result.best_fitness
+
+
+def test_a_written_file_has_ordinary_permissions(tmp_path):
+    import os
+    import stat
+    path = tmp_path / "run.json"
+    ckpt.write_json_atomic(path, {})
+    plain = tmp_path / "plain.json"
+    plain.write_text("{}")
+    assert stat.S_IMODE(os.stat(path).st_mode) == stat.S_IMODE(os.stat(plain).st_mode)

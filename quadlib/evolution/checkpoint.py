@@ -29,12 +29,19 @@ class CheckpointError(ValueError):
     """A checkpoint that cannot be read or does not match the run asking for it."""
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_json_atomic(path, data) -> None:
     """Write ``data`` as JSON to ``path`` via a temporary file and ``os.replace``."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it private (0600); a result is an ordinary file
         with os.fdopen(fd, "w") as handle:
             json.dump(data, handle, allow_nan=False)
             handle.write("\n")

@@ -64,7 +64,8 @@ class GAConfig:
     population: individuals per generation.
     elites: the best that pass unchanged (and are not re-evaluated).
     pairs: parent pairs per generation; each makes 2 children.
-    mutation_rate: probability that a child gets one point mutation.
+    mutation_rate: the mutation's rate: for the paper's "point", the probability that
+        a child gets one point mutation; for "gaussian" (not the paper's), per gene.
     bounds: per-gene [low, high]; zero width fixes a gene (the frequency).
     selection(rng, fitness, n_pairs) -> (n_pairs, 2) indices.
     crossover(rng, p1, p2) -> (child1, child2).

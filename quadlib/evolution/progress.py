@@ -45,6 +45,11 @@ class Progress:
         self._done = 0  # generations timed in this session
         self._generation_started = self._started
 
+    @property
+    def elapsed_s(self) -> float:
+        """Wall time since this progress started (the run's session), s."""
+        return time.perf_counter() - self._started
+
     def start_generation(self) -> None:
         self._generation_started = time.perf_counter()
 

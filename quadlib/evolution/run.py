@@ -19,7 +19,6 @@ import json
 import math
 import numbers
 import sys
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -97,7 +96,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
 
     spec: the world and fitness (default: the evaluator's, else ``WorldSpec()``: 3D, |x| - |y|, 2500 steps).
     config: the GA (default ``GAConfig()``: the paper's).
-    seed: an int (or None for fresh entropy -- not reproducible, not resumable).
+    seed: an int (or None for fresh entropy: not reproducible).
     evaluator: any ``Evaluator`` (left open); else one is made from ``workers`` /
         ``client`` (1: serial, more: a process pool, a Dask client: Dask) and closed.
     checkpoint: a JSON file written after every generation; ``resume`` continues it.
@@ -121,7 +120,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     if own:
         evaluator = make_evaluator(spec, workers=workers, client=client)
     progress = Progress(generations, stream=stream, callbacks=[callback])
-    evaluations, started, wall = 0, time.perf_counter(), []
+    evaluations, wall = 0, []
     try:
         while ga.generation < generations:
             progress.start_generation()
@@ -134,8 +133,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
             evaluations += len(genomes)
             if checkpoint is not None:
                 save_checkpoint(checkpoint, settings, ga.state_dict())
-            progress.end_generation(record, ga)
-            wall.append(round(time.perf_counter() - started, 3))
+            wall.append(round(progress.end_generation(record, ga)["elapsed_s"], 3))
     finally:
         if own:
             evaluator.close()
@@ -144,7 +142,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
         history=ga.history, best_genome=[float(g) for g in ga.best_genome],
         best_fitness=best if math.isfinite(best) else None,
         config={**settings, "generations": generations, "frequency": config.frequency},
-        evaluations=evaluations, elapsed_s=time.perf_counter() - started, wall_s=wall,
+        evaluations=evaluations, elapsed_s=progress.elapsed_s, wall_s=wall,
         extras={"evaluator": repr(evaluator)})
 
 

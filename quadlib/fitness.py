@@ -48,3 +48,11 @@ def all_fitnesses(final_position) -> dict[str, float]:
     if not (np.isfinite(x) and np.isfinite(y)):
         return {name: float("nan") for name in FITNESSES}
     return {name: fn(x, y) for name, fn in FITNESSES.items()}
+
+
+def score(final_position, name: str) -> float:
+    """One measure (a key of ``FITNESSES``) of a final (x, y, ...), m; NaN if it is not finite."""
+    x, y = float(final_position[0]), float(final_position[1])
+    if not (math.isfinite(x) and math.isfinite(y)):
+        return math.nan
+    return float(fitness_function(name)(x, y))

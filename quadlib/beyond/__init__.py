@@ -9,7 +9,7 @@
 - ``budget``: any ask/tell optimiser for a fixed number of evaluations.
 - ``tasks``: evaluators for genomes that need their own worlds (process pools welcome).
 - ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
-- ``plots`` and ``report``: the notebook's figures and text tables; ``scoring``: a fitness of a final position.
+- ``plots`` and ``report``: the notebook's figures and text tables.
 
 Run the long experiments with ``python -m quadlib.beyond <experiment> --out FILE``.
 """

@@ -45,7 +45,7 @@ from ..gait import GENE_NAMES, N_GENES, Gait, GaitError, as_gait
 from ..morphology import PAPER_BODY, Morphology
 from ..world3d import EPISODE_STEPS
 from .budget import run_budget
-from .scoring import score
+from ..fitness import score
 from .tasks import MAX_WORLDS, TaskEvaluator, world_for
 
 

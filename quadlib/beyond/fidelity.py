@@ -28,7 +28,7 @@ from ..fitness import DEFAULT_FITNESS
 from ..gait import PAPER_GAITS, Gait, as_gait, load_gait
 from ..morphology import PAPER_BODY
 from ..world3d import EPISODE_STEPS, SETTLE_STEPS, TIME_STEP, Physics, World3D
-from .scoring import score
+from ..fitness import score
 from .stats import spearman
 
 PAPER_SOLVER_ITERATIONS = 50  # pybullet's default numSolverIterations (the paper never set it)

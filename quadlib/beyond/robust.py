@@ -34,7 +34,7 @@ from ..gait import Gait, as_gait, load_gait
 from ..morphology import PAPER_BODY, Morphology
 from ..world3d import EPISODE_STEPS, PAPER_PHYSICS, Physics, World3D
 from .budget import run_budget
-from .scoring import score
+from ..fitness import score
 from .stats import summary
 from .tasks import TaskEvaluator, world_for
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..ga_baseline import best_so_far  # noqa: F401  (one definition, re-exported here)
+
 
 def _as_vector(values, name: str) -> np.ndarray:
     arr = np.asarray(values, dtype=float)
@@ -54,12 +56,6 @@ def spearman(a, b) -> float:
     if denominator == 0:
         return float("nan")
     return float(np.sum(ra * rb) / denominator)
-
-
-def best_so_far(fitness) -> np.ndarray:
-    """The best fitness after each evaluation (non-finite ones count as -inf)."""
-    arr = _as_vector(fitness, "fitness")
-    return np.maximum.accumulate(np.where(np.isfinite(arr), arr, -np.inf))
 
 
 def spread(curves) -> dict:

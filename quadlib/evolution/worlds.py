@@ -14,14 +14,13 @@ spec has one) and has ``final_position(gait, steps) -> (x, y, z)``.
 from __future__ import annotations
 
 import importlib
-import math
 import os
 import threading
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from ..fitness import FITNESSES, fitness_function
+from ..fitness import FITNESSES, score
 from ..gait import Gait
 
 WORLDS = {
@@ -91,10 +90,7 @@ class WorldSpec:
 
     def score(self, final_position) -> float:
         """The spec's fitness of a final position; NaN if it is not finite."""
-        x, y = float(final_position[0]), float(final_position[1])
-        if not (math.isfinite(x) and math.isfinite(y)):
-            return math.nan
-        return float(fitness_function(self.fitness)(x, y))
+        return score(final_position, self.fitness)
 
     def to_dict(self) -> dict:
         data = asdict(self)

@@ -15,6 +15,7 @@ from .analysis.coupling import PATTERNS, PHASE_TOLERANCE_DEG, Coupling, classify
 from .analysis.footfalls import contact_runs, duty_factors
 from .analysis.sampling import TRANSIENT_STEPS, warn_sampling
 from .gait import LEGS, GaitError
+from .plots import clock_axes
 
 LEG_COLORS = dict(zip(LEGS, ("tab:blue", "tab:orange", "tab:green", "tab:red")))  # as quadlib.plots
 MATCH_COLOUR, MISMATCH_COLOUR = "#c7e9c0", "#fcbba1"
@@ -68,12 +69,7 @@ def plot_leg_clock(cp: Coupling, ax=None, title: str | None = None):
     Like ``quadlib.plots.plot_phase_clock`` (0 at the top, clockwise) but for what
     the legs did, not what they were told. ``ax`` must be polar.
     """
-    if ax is None:
-        _, ax = plt.subplots(figsize=(3.2, 3.2), subplot_kw={"projection": "polar"})
-    elif ax.name != "polar":
-        raise ValueError("plot_leg_clock needs a polar Axes: plt.subplots(subplot_kw={'projection': 'polar'})")
-    ax.set_theta_zero_location("N")
-    ax.set_theta_direction(-1)
+    ax = clock_axes(ax, "plot_leg_clock")
     scale, unit = (1000.0, "mm") if cp.unit == "m" else (1.0, "" if cp.unit == "1" else cp.unit)
     relative = cp.relative_phases("LH")
     for leg in LEGS:

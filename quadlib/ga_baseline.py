@@ -35,12 +35,15 @@ from .bounds import PAPER_FREQUENCY, GeneBounds
 from .evolution import GAConfig, WorldSpec, evolve, make_evaluator
 
 
-@dataclass
-class RandomSearch:
-    """What a random search did: every genome drawn, in order, and its fitness."""
+class EvaluationRecord:
+    """Every genome evaluated, in order, and its fitness; the best of them.
 
-    genomes: np.ndarray  # (evaluations, 26)
-    fitness: np.ndarray  # (evaluations,) NaN where a simulation blew up
+    A base for result records that hold ``genomes`` (evaluations, n_genes) and
+    ``fitness`` (evaluations,), NaN where a simulation blew up (it ranks worst).
+    """
+
+    genomes: np.ndarray
+    fitness: np.ndarray
 
     @property
     def evaluations(self) -> int:
@@ -62,6 +65,14 @@ class RandomSearch:
     @property
     def best_genome(self) -> np.ndarray:
         return self.genomes[self.best_index].copy()
+
+
+@dataclass
+class RandomSearch(EvaluationRecord):
+    """What a random search did: every genome drawn, in order, and its fitness."""
+
+    genomes: np.ndarray  # (evaluations, 26)
+    fitness: np.ndarray  # (evaluations,) NaN where a simulation blew up
 
 
 def best_so_far(fitness) -> np.ndarray:

@@ -88,6 +88,17 @@ def plot_joint_targets(gait, joints=None, cycles: float = 2.0, ax=None, legend: 
     return ax
 
 
+def clock_axes(ax=None, caller: str = "a clock plot"):
+    """A polar Axes set up as a clock (0 at the top, clockwise); a new one if ``ax`` is None."""
+    if ax is None:
+        _, ax = plt.subplots(figsize=(3.2, 3.2), subplot_kw={"projection": "polar"})
+    elif ax.name != "polar":
+        raise ValueError(f"{caller} needs a polar Axes: plt.subplots(subplot_kw={{'projection': 'polar'}})")
+    ax.set_theta_zero_location("N")
+    ax.set_theta_direction(-1)
+    return ax
+
+
 def plot_phase_clock(gait, segment: str = "prox", ax=None):
     """A polar "clock" of one joint per leg: angle = the joint's phase, length = its amplitude.
 
@@ -98,12 +109,7 @@ def plot_phase_clock(gait, segment: str = "prox", ax=None):
     """
     gait = as_gait(gait)
     joints = dict(zip(LEGS, (gait.joint(name) for name in segment_joints(segment))))
-    if ax is None:
-        _, ax = plt.subplots(figsize=(3.2, 3.2), subplot_kw={"projection": "polar"})
-    elif ax.name != "polar":
-        raise ValueError("plot_phase_clock needs a polar Axes: plt.subplots(subplot_kw={'projection': 'polar'})")
-    ax.set_theta_zero_location("N")
-    ax.set_theta_direction(-1)
+    ax = clock_axes(ax, "plot_phase_clock")
     hands = {}  # (phase, amplitude) -> legs: legs whose hands coincide share one label
     for leg, joint in joints.items():
         # a negative amplitude is the same sinusoid half a cycle on

@@ -18,11 +18,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .stats import best_so_far
+from ..ga_baseline import EvaluationRecord
 
 
 @dataclass
-class BudgetRun:
+class BudgetRun(EvaluationRecord):
     """What one budgeted run did: every evaluation's fitness in order, and the best genome."""
 
     label: str
@@ -34,25 +34,9 @@ class BudgetRun:
     extras: dict = field(default_factory=dict)
 
     @property
-    def evaluations(self) -> int:
-        return int(self.fitness.size)
-
-    @property
-    def best_index(self) -> int:
-        return int(np.argmax(np.where(np.isfinite(self.fitness), self.fitness, -np.inf)))
-
-    @property
-    def best_fitness(self) -> float:
-        return float(self.fitness[self.best_index])
-
-    @property
-    def best_genome(self) -> np.ndarray:
-        return self.genomes[self.best_index].copy()
-
-    @property
     def curve(self) -> np.ndarray:
         """Best fitness so far after each evaluation."""
-        return best_so_far(self.fitness)
+        return self.best_so_far
 
     def to_dict(self) -> dict:
         """Plain JSON (genomes other than the best are left out; NaN becomes null)."""

@@ -63,6 +63,11 @@ def plot_footfalls(rollout, cycles: float = 4.0, start_s: float | None = None, a
     return ax
 
 
+def _deg(value: float) -> str:
+    """Whole degrees, with no "-0" for a value that rounds to zero."""
+    return f"{round(float(value)) + 0:.0f}"
+
+
 def plot_leg_clock(cp: Coupling, ax=None, title: str | None = None):
     """Polar clock of the measured rhythm: one hand per leg, angle = phase relative to LH, length = amplitude.
 
@@ -76,7 +81,7 @@ def plot_leg_clock(cp: Coupling, ax=None, title: str | None = None):
         theta = math.radians(relative[leg])
         amplitude = cp.legs[leg].amplitude * scale
         ax.plot([theta, theta], [0, amplitude], color=LEG_COLORS[leg], linewidth=2.5, marker="o", markevery=[1],
-                label=f"{leg} {relative[leg]:.0f} deg")
+                label=f"{leg} {_deg(relative[leg])} deg")
     ax.set_rlim(0, 1.15 * max(cp.legs[leg].amplitude * scale for leg in LEGS) or 1.0)
     ax.tick_params(labelsize="x-small")
     ax.legend(loc="upper left", bbox_to_anchor=(1.05, 1.0), fontsize="x-small")
@@ -93,11 +98,11 @@ def plot_coupling_table(cp: Coupling, ax=None, title: str | None = None):
     columns = ["pair", "kind", "diff (deg)", "coherence"] + list(PATTERNS)
     cells, colours = [], []
     for pc in cp.pairs:
-        row = [pc.label, pc.kind, f"{pc.phase_diff_deg:.0f}", f"{pc.coherence:.2f}"]
+        row = [pc.label, pc.kind, _deg(pc.phase_diff_deg), f"{pc.coherence:.2f}"]
         shade = ["white"] * 4
         for name, expected in PATTERNS.items():
             ok = abs(wrap_deg(pc.phase_diff_deg - expected[pc.kind])) <= PHASE_TOLERANCE_DEG
-            row.append(f"{expected[pc.kind]:.0f}")
+            row.append(_deg(expected[pc.kind]))
             shade.append(MATCH_COLOUR if ok else MISMATCH_COLOUR)
         cells.append(row)
         colours.append(shade)

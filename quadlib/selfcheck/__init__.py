@@ -47,3 +47,15 @@ def run_check(title: str, body) -> bool:
     except Exception as exc:  # the student's code crashed: say how, don't stop the notebook
         report.fail(f"your code raised {type(exc).__name__}: {exc}")
     return report.finish()
+
+
+def check_function(title: str, fn, signature: str, make_body) -> bool:
+    """Check a student's function: ``make_body(fn)`` gives the checks, run by ``run_check``.
+
+    Something that is not a function (a student who passed its result, say) gets a
+    message that shows the expected ``signature`` instead of a crash.
+    """
+    if not callable(fn):
+        return run_check(title, lambda report: report.fail(
+            f"pass the function itself, {signature}, not {type(fn).__name__}."))
+    return run_check(title, make_body(fn))

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..gait import JOINT_NAMES, PAPER_GAITS, load_gait
-from . import run_check
+from . import check_function
 
 TITLE = "joint_target"
 T = np.arange(0.0, 210.0, 7.0)  # steps since control started: 30 times over a few cycles of each gait
@@ -147,7 +147,4 @@ def _body(fn):
 
 def check_joint_target(joint_target) -> bool:
     """Check the student's ``joint_target``; prints what passes or what to fix, returns True if all pass."""
-    if not callable(joint_target):
-        return run_check(TITLE, lambda report: report.fail(
-            f"pass the function itself, {SIGNATURE}, not {type(joint_target).__name__}."))
-    return run_check(TITLE, _body(joint_target))
+    return check_function(TITLE, joint_target, SIGNATURE, _body)

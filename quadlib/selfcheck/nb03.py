@@ -23,7 +23,7 @@ import numpy as np
 
 from ..bounds import GeneBounds
 from ..evolution.operators import two_cut_crossover
-from . import run_check
+from . import check_function
 
 TITLE = "two_cut_crossover"
 N = 26
@@ -214,7 +214,4 @@ def _body(fn):
 
 def check_crossover(crossover) -> bool:
     """Check the student's ``crossover(rng, p1, p2) -> (child1, child2)``; prints what passes or what to fix."""
-    if not callable(crossover):
-        return run_check(TITLE, lambda report: report.fail(
-            f"pass the function itself, crossover(rng, p1, p2), not {type(crossover).__name__}."))
-    return run_check(TITLE, _body(crossover))
+    return check_function(TITLE, crossover, "crossover(rng, p1, p2)", _body)

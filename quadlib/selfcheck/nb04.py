@@ -13,7 +13,7 @@ import numpy as np
 
 from ..gait import GENE_NAMES
 from ..morphology import PAPER_INDEX_OF_URDF_JOINT, URDF_LINKS
-from . import run_check
+from . import check_function
 
 TITLE = "urdf_joint_genes"
 
@@ -75,7 +75,4 @@ def _body(fn):
 
 def check_urdf_joint_genes(urdf_joint_genes) -> bool:
     """Check the student's ``urdf_joint_genes``; prints what passes or what to fix, returns True if all pass."""
-    if not callable(urdf_joint_genes):
-        return run_check(TITLE, lambda report: report.fail(
-            f"pass the function itself, urdf_joint_genes(j), not {type(urdf_joint_genes).__name__}."))
-    return run_check(TITLE, _body(urdf_joint_genes))
+    return check_function(TITLE, urdf_joint_genes, "urdf_joint_genes(j)", _body)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..analysis.synthetic import synthetic_rollout
-from . import run_check
+from . import check_function
 
 DUTY = "duty_factor"
 FITNESS = "forward_fitness"
@@ -76,10 +76,7 @@ def _duty_body(fn):
 
 def check_duty_factor(duty_factor) -> bool:
     """Check the student's ``duty_factor(contacts)``; prints what passes or what to fix."""
-    if not callable(duty_factor):
-        return run_check(DUTY, lambda report: report.fail(
-            f"pass the function itself, duty_factor(contacts), not {type(duty_factor).__name__}."))
-    return run_check(DUTY, _duty_body(duty_factor))
+    return check_function(DUTY, duty_factor, "duty_factor(contacts)", _duty_body)
 
 
 def _fitness_mistakes():
@@ -121,7 +118,4 @@ def _fitness_body(fn):
 
 def check_forward_fitness(forward_fitness) -> bool:
     """Check the student's ``forward_fitness(x, y)``; prints what passes or what to fix."""
-    if not callable(forward_fitness):
-        return run_check(FITNESS, lambda report: report.fail(
-            f"pass the function itself, forward_fitness(x, y), not {type(forward_fitness).__name__}."))
-    return run_check(FITNESS, _fitness_body(forward_fitness))
+    return check_function(FITNESS, forward_fitness, "forward_fitness(x, y)", _fitness_body)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import copy
 
 from ..evolved_gaits import first_generation_beating
-from . import run_check
+from . import check_function
 
 TITLE = "first_generation_beating"
 
@@ -135,7 +135,4 @@ def _body(fn):
 
 def check_first_generation(first_generation) -> bool:
     """Check the student's ``first_generation(history, threshold)``; prints what passes or what to fix."""
-    if not callable(first_generation):
-        return run_check(TITLE, lambda report: report.fail(
-            f"pass the function itself, first_generation(history, threshold), not {type(first_generation).__name__}."))
-    return run_check(TITLE, _body(first_generation))
+    return check_function(TITLE, first_generation, "first_generation(history, threshold)", _body)

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..beyond.stats import rankdata, spearman
-from . import run_check
+from . import check_function
 
 TITLE = "spearman"
 
@@ -107,7 +107,4 @@ def _body(fn):
 
 def check_spearman(fn) -> bool:
     """Check the student's ``spearman(a, b)``; prints what passes or what to fix, returns True if all pass."""
-    if not callable(fn):
-        return run_check(TITLE, lambda report: report.fail(
-            f"pass the function itself, spearman(a, b), not {type(fn).__name__}."))
-    return run_check(TITLE, _body(fn))
+    return check_function(TITLE, fn, "spearman(a, b)", _body)

@@ -22,6 +22,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
+from .analysis.footfalls import contact_runs, duty_factors
 from .gait import JOINT_NAMES, LEGS
 
 LEFT_COLOR = "#9ecae1"  # left legs, behind the torso
@@ -296,8 +297,7 @@ def contact_intervals(times, down) -> list[tuple[float, float]]:
     if not len(times):
         return []
     dt = float(np.median(np.diff(times))) if len(times) > 1 else 0.0
-    edges = np.flatnonzero(np.diff(np.r_[False, down, False].astype(int)))
-    return [(times[a], times[b - 1] - times[a] + dt) for a, b in zip(edges[::2], edges[1::2])]
+    return [(times[a], times[b - 1] - times[a] + dt) for a, b in contact_runs(down)]
 
 
 def plot_footfalls(rollout, start: int | None = None, stop: int | None = None, ax=None):
@@ -321,7 +321,7 @@ def plot_footfalls(rollout, start: int | None = None, stop: int | None = None, a
     if len(times):
         ax.set_xlim(times[0], times[-1])
     ax.set_xlabel("time (s)")
-    duty = rollout.foot_contacts[keep].mean(axis=0) if keep.any() else np.zeros(len(LEGS))
+    duty = duty_factors(rollout.foot_contacts[keep]) if keep.any() else np.zeros(len(LEGS))
     ax.set_title(f"{rollout.gait.name or 'gait'} ({rollout.world}): feet on the ground; share of time down "
                  + ", ".join(f"{leg} {d:.0%}" for leg, d in zip(LEGS, duty)), fontsize="medium")
     ax.figure.tight_layout()

@@ -26,6 +26,7 @@ from concurrent.futures import ProcessPoolExecutor
 import numpy as np
 
 from ..evolution import Evaluator
+from ..evolution.evaluators import as_batch, run_chunks
 from ..morphology import Morphology
 from ..world3d import PAPER_PHYSICS, SETTLE_STEPS, Physics, World3D
 
@@ -82,15 +83,11 @@ class TaskEvaluator(Evaluator):
             self._pool = ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("spawn"))
 
     def evaluate(self, genomes) -> np.ndarray:
-        genomes = np.asarray(genomes, dtype=float)
-        if genomes.ndim != 2:
-            raise ValueError(f"evaluate() takes a (k, n_genes) array of genomes, got shape {genomes.shape}")
+        genomes = as_batch(genomes)
         if self._pool is None:
             results = run_task(self.task, genomes)
         else:
-            chunks = [genomes[i:i + self.chunksize] for i in range(0, len(genomes), self.chunksize)]
-            futures = [self._pool.submit(run_task, self.task, chunk) for chunk in chunks]
-            results = [r for f in futures for r in f.result()]
+            results = run_chunks(self._pool, run_task, self.task, genomes, self.chunksize)
         self.evaluations += len(results)
         self.worlds_built += sum(built for _, built in results)
         return np.array([fitness for fitness, _ in results], dtype=float)

@@ -36,11 +36,33 @@ class WorkerDiedError(EvaluationError):
     """A worker process died while evaluating."""
 
 
-def _as_batch(genomes) -> np.ndarray:
+def as_batch(genomes) -> np.ndarray:
+    """Genomes as a (k, n_genes) float array; anything else is a ValueError naming the shape."""
     genomes = np.asarray(genomes, dtype=float)
     if genomes.ndim != 2:
         raise ValueError(f"evaluate() takes a (k, n_genes) array of genomes, got shape {genomes.shape}")
     return genomes
+
+
+def run_chunks(executor: Executor, fn, first, genomes, chunksize: int = 1) -> list:
+    """``fn(first, chunk)`` for chunks of ``chunksize`` genomes on ``executor``; results flattened, in order.
+
+    A worker process that dies raises ``WorkerDiedError``; any other failure in a
+    worker ``EvaluationError`` (the pending chunks are cancelled).
+    """
+    chunks = [genomes[i:i + chunksize] for i in range(0, len(genomes), chunksize)]
+    futures = []
+    try:
+        futures = [executor.submit(fn, first, chunk) for chunk in chunks]
+        results = [f.result() for f in futures]
+    except BrokenExecutor as exc:
+        raise WorkerDiedError(f"a worker process died while evaluating ({exc}); "
+                              "it was killed or crashed (out of memory? a crash in the simulator?)") from None
+    except Exception as exc:
+        for f in futures:
+            f.cancel()
+        raise EvaluationError(f"a worker failed: {type(exc).__name__}: {exc}") from exc
+    return [r for chunk in results for r in chunk]
 
 
 class Evaluator:
@@ -71,7 +93,7 @@ class SerialEvaluator(Evaluator):
         self.spec = spec
 
     def evaluate(self, genomes) -> np.ndarray:
-        return np.array([fitness_of(self.spec, g) for g in _as_batch(genomes)], dtype=float)
+        return np.array([fitness_of(self.spec, g) for g in as_batch(genomes)], dtype=float)
 
 
 class ExecutorEvaluator(Evaluator):
@@ -84,20 +106,8 @@ class ExecutorEvaluator(Evaluator):
         self._shutdown = shutdown  # close() shuts the executor down (when we made it)
 
     def evaluate(self, genomes) -> np.ndarray:
-        genomes = _as_batch(genomes)
-        chunks = [genomes[i:i + self.chunksize] for i in range(0, len(genomes), self.chunksize)]
-        futures = []
-        try:
-            futures = [self.executor.submit(fitness_of_many, self.spec, chunk) for chunk in chunks]
-            results = [f.result() for f in futures]
-        except BrokenExecutor as exc:
-            raise WorkerDiedError(f"a worker process died while evaluating ({exc}); "
-                                  "it was killed or crashed (out of memory? a crash in the simulator?)") from None
-        except Exception as exc:
-            for f in futures:
-                f.cancel()
-            raise EvaluationError(f"a worker failed: {type(exc).__name__}: {exc}") from exc
-        return np.array([f for chunk in results for f in chunk], dtype=float)
+        results = run_chunks(self.executor, fitness_of_many, self.spec, as_batch(genomes), self.chunksize)
+        return np.array(results, dtype=float)
 
     def close(self) -> None:
         if self._shutdown:
@@ -139,7 +149,7 @@ class DaskEvaluator(Evaluator):
     def evaluate(self, genomes) -> np.ndarray:
         from distributed import KilledWorker
 
-        genomes = _as_batch(genomes)
+        genomes = as_batch(genomes)
         chunks = [genomes[i:i + self.chunksize] for i in range(0, len(genomes), self.chunksize)]
         futures = self.client.map(fitness_of_many, [self.spec] * len(chunks), chunks, pure=False)
         try:

@@ -26,13 +26,13 @@ import shlex
 import sys
 import time
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from .bounds import PAPER_FREQUENCY, GeneBounds
 from .evolution import GAConfig, WorldSpec, evolve, make_evaluator
+from .saved import saved_json_text
 
 
 class EvaluationRecord:
@@ -158,14 +158,12 @@ def load_comparison(name_or_path) -> dict:
 
     E.g. ``load_comparison("nb03_ga_vs_random_2d")``, notebook 03's.
     """
-    path = Path(name_or_path)
-    if path.suffix == ".json" and path.exists():
-        return json.loads(path.read_text())
-    ref = resources.files("quadlib.data").joinpath("results", f"{path.stem}.json")
-    if not ref.is_file():
+    text = saved_json_text(name_or_path, "results")
+    if text is None:
+        path = Path(name_or_path)
         raise FileNotFoundError(f"no saved comparison {name_or_path!r} (looked for {path} and "
                                 f"data/results/{path.stem}.json)")
-    return json.loads(ref.read_text())
+    return json.loads(text)
 
 
 def main(argv=None) -> int:

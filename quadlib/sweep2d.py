@@ -21,12 +21,12 @@ import shlex
 import sys
 import time
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from .gait import Gait, GaitError, as_gait, resolve_gait
+from .saved import saved_json_text
 from .world2d import EPISODE_STEPS, World2D
 
 
@@ -77,14 +77,10 @@ class Sweep:
 
 def load_sweep(name_or_path) -> Sweep:
     """A saved sweep: a file path, or the name of one shipped in ``data/results`` (e.g. ``"nb02_sweep_trot"``)."""
-    path = Path(name_or_path)
-    if path.suffix == ".json" and path.exists():
-        text = path.read_text()
-    else:
-        ref = resources.files("quadlib.data").joinpath("results", f"{path.stem}.json")
-        if not ref.is_file():
-            raise GaitError(f"no saved sweep {name_or_path!r} (looked for {path} and data/results/{path.stem}.json)")
-        text = ref.read_text()
+    text = saved_json_text(name_or_path, "results")
+    if text is None:
+        path = Path(name_or_path)
+        raise GaitError(f"no saved sweep {name_or_path!r} (looked for {path} and data/results/{path.stem}.json)")
     return Sweep.from_dict(json.loads(text))
 
 

@@ -51,7 +51,6 @@ def build_parser() -> argparse.ArgumentParser:
     rep.add_argument("--out", required=True, type=Path, help="folder for paper_gaits.json and the GIFs")
     rep.add_argument("--no-gif", action="store_true", help="skip the GIFs (faster)")
     rep.add_argument("--steps", type=_positive_int, default=None, help="simulation steps (default 2500)")
-    _add_physics_option(rep)
 
     sim = sub.add_parser("simulate", help="run one gait: a paper gait's name or a JSON file")
     sim.add_argument("gait", metavar="NAME_OR_JSON_FILE")
@@ -59,7 +58,6 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--json", action="store_true", help="print the result as JSON")
     sim.add_argument("--world", choices=("3d", "2d"), default="3d")
     sim.add_argument("--gif", type=Path, default=None, help="also write a GIF of the run here")
-    _add_physics_option(sim)
 
     try:
         from . import cli_evolve
@@ -70,26 +68,19 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _add_physics_option(parser):
-    parser.add_argument("--original-physics", action="store_true",
-                        help="the paper's exact procedure: a fresh client per run, no deterministicOverlappingPairs "
-                             "(3D only; default: quadlib's snapshot-and-restore world)")
-
-
-def _run_gait(gait, world: str, steps, original_physics: bool, gif: bool):
+def _run_gait(gait, world: str, steps, gif: bool):
     frame_every = 25 if gif else None
     if world == "2d":
         from .world2d import simulate2d
         kwargs = {"steps": steps} if steps else {}
         return simulate2d(gait, **kwargs)
     from .world3d import EPISODE_STEPS, simulate
-    return simulate(gait, steps=steps or EPISODE_STEPS, deterministic_pairs=not original_physics,
-                    frame_every=frame_every)
+    return simulate(gait, steps=steps or EPISODE_STEPS, frame_every=frame_every)
 
 
 def cmd_simulate(args) -> int:
     gait = resolve_gait(args.gait)
-    rollout = _run_gait(gait, args.world, args.steps, args.original_physics, gif=args.gif is not None)
+    rollout = _run_gait(gait, args.world, args.steps, gif=args.gif is not None)
     if args.gif is not None:
         _write_gif(rollout, args.gif)
     if args.json:
@@ -108,14 +99,13 @@ def cmd_reproduce(args) -> int:
     started = time.perf_counter()
     rollouts = {}
     for name in PAPER_GAITS:
-        rollouts[name] = _run_gait(load_gait(name), "3d", args.steps, args.original_physics, gif=not args.no_gif)
+        rollouts[name] = _run_gait(load_gait(name), "3d", args.steps, gif=not args.no_gif)
         if not args.no_gif:
             _write_gif(rollouts[name], out / f"{name}.gif")
     results = {name: r.summary() for name, r in rollouts.items()}
     (out / "paper_gaits.json").write_text(json.dumps(results, indent=2) + "\n")
     print(format_table(rollouts))
-    physics = "original (fresh client per run)" if args.original_physics else "quadlib (deterministic pairs)"
-    print(f"\nphysics: {physics}; wrote {out / 'paper_gaits.json'}"
+    print(f"\nwrote {out / 'paper_gaits.json'}"
           + ("" if args.no_gif else f" and {len(rollouts)} GIFs") + f" in {time.perf_counter() - started:.1f} s")
     return 0
 

@@ -17,7 +17,7 @@ Units (from the paper's code):
 
 A joint's target angle, ``t`` steps after control starts, in radians::
 
-    target = radians(offset) + radians(max_angle) * sin(frequency * t + radians(phase))
+    target = sin(t * frequency + radians(phase)) * radians(max_angle) + radians(offset)
 """
 
 from __future__ import annotations
@@ -260,8 +260,11 @@ class Gait:
         ``i - 200``); scalar -> shape (8,), array of shape S -> shape S + (8,).
         """
         t = np.asarray(t, dtype=float)[..., None]
-        amp, off, ph = np.radians(self.triplets).T
-        return off + amp * np.sin(self.frequency * t + ph)
+        # The original's arithmetic, in its order (the gaits are chaotic: a last-bit
+        # difference in one target moves the Trot by tenths of a metre):
+        # radians = degrees * math.pi / 180.0; target = sin(t * f + phase) * amp + offset.
+        amp, off, ph = (self.triplets * math.pi / 180.0).T
+        return np.sin(t * self.frequency + ph) * amp + off
 
     # -- serialisation ------------------------------------------------------------------
     def to_dict(self) -> dict:

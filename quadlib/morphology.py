@@ -222,7 +222,9 @@ def _leg_colour(leg: str, segment: int) -> str:
 
 
 def _f(value: float) -> str:
-    return f"{float(value):.6g}"
+    # str() of the computed float, as the original wrote its URDF: the proximal capsule's z is
+    # "-0.10500000000000001", not "-0.105", and that last digit changes every trajectory.
+    return str(float(value))
 
 
 def _xyz(v) -> str:

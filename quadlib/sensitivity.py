@@ -83,12 +83,12 @@ def _sample_every(gait) -> int:
 
 
 def run_gait(gait, morphology: Morphology = PAPER_BODY, physics: Physics = PAPER_PHYSICS,
-             deterministic_pairs: bool = True, classify: bool = True) -> dict:
+             classify: bool = True) -> dict:
     """One full run: final (x, y), net distance, |x| - |y| and (optionally) the classifier's name."""
     from .analysis import classify_rollout
 
     gait = as_gait(gait)
-    with World3D(morphology, physics=physics, deterministic_pairs=deterministic_pairs) as world:
+    with World3D(morphology, physics=physics) as world:
         if classify:
             rollout = world.rollout(gait, sample_every=_sample_every(gait))
             x, y = rollout.final_position[:2]
@@ -147,15 +147,14 @@ def _tasks(gaits, n, kinds, scales, seed):
 
 def sweep(gaits=PAPER_GAITS, n: int = 30, kinds=KINDS, scales=SWEEP_SCALES, seed: int = 0, workers: int = 1,
           progress=None) -> dict:
-    """Perturbed runs of each gait for each kind and scale, plus the unperturbed and original-physics runs.
+    """Perturbed runs of each gait for each kind and scale, plus the unperturbed runs.
 
-    Returns a JSON-ready dict: ``settings``, ``reference`` (per gait: ``quadlib`` and
-    ``original_physics`` runs) and ``runs`` (one record per perturbed run).
+    Returns a JSON-ready dict: ``settings``, ``reference`` (per gait: the unperturbed
+    ``quadlib`` run) and ``runs`` (one record per perturbed run).
     """
     gaits, kinds, scales = list(gaits), list(kinds), [float(s) for s in scales]
     started = time.perf_counter()
-    reference = {name: {"quadlib": run_gait(name), "original_physics": run_gait(name, deterministic_pairs=False)}
-                 for name in gaits}
+    reference = {name: {"quadlib": run_gait(name)} for name in gaits}
     tasks = _tasks(gaits, n, kinds, scales, seed)
     if workers > 1:
         with ProcessPoolExecutor(workers) as pool:

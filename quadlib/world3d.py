@@ -7,11 +7,14 @@ Description
     paper's code.
 
 Starting state
-    The torso spawns at (0, 0, 0.5) m with identity orientation and drops for
+    Every run starts from an empty world, as the original's did: the client is
+    reset (``resetSimulation``), the plane and the body are built again, and the
+    torso, spawned at (0, 0, 0.5) m with identity orientation, drops for
     ``settle_steps`` (200) steps with no command sent: the joints are held by
-    pybullet's default joint motors. The settled state is saved once
-    (``saveState``) and every rollout restores it, so the drop is simulated once
-    per world, not once per gait.
+    pybullet's default joint motors. ``resetSimulation`` on a kept client gives
+    exactly the bits of a fresh ``connect``, whatever ran before; a snapshot
+    restored with ``restoreState`` does not (the Trot ends 0.3 m elsewhere), so
+    there is no snapshot. The URDF text is written to a file once per world.
 
 Control
     From step 200 on, every step, each joint gets
@@ -25,14 +28,11 @@ Joint mapping
     HL-prox, HL-dist (indices 0..7); the gait is ordered LH, LF, RH, RF, so joint
     j takes the gait's joint ``PAPER_INDEX_OF_URDF_JOINT[j]`` = (6, 7, 2, 3, 4, 5, 0, 1).
 
-Determinism
-    ``deterministic_pairs=True`` (our default) sets
-    ``deterministicOverlappingPairs=1`` before anything is built, which makes
-    ``restoreState`` give the same bits whatever was simulated before. The paper's
-    code did not set it; with ``deterministic_pairs=False`` every rollout builds a
-    fresh client exactly as the original did (no flag, no snapshot). Both are
-    deterministic run to run, but the trajectories differ (the gaits are chaotic):
-    e.g. Trot ends at x = -8.97 m with the flag and -9.40 m without.
+Exactness
+    With the original's URDF number strings (``morphology._f``), its target
+    arithmetic (``Gait.targets``) and an empty world per run, the paper's four
+    gaits end at the original simulator's own final positions, equal floats
+    (``quadlib.data.reference_positions``, tested).
 """
 
 from __future__ import annotations
@@ -88,38 +88,41 @@ PAPER_PHYSICS = Physics()
 
 
 class World3D:
-    """A reusable PyBullet world: build and settle once, then run many gaits.
+    """A reusable PyBullet world: one client, an empty world rebuilt for every run.
 
     Arguments
         morphology: the body (``PAPER_BODY`` by default).
         settle_steps: steps of free fall and settling before control (200).
         physics: engine settings (``Physics()``: the paper's).
-        deterministic_pairs: see the module docstring (True: snapshot and restore;
-            False: the original's fresh client per rollout).
 
     Use it as a context manager, or call ``close()``.
     """
 
     def __init__(self, morphology: Morphology = PAPER_BODY, settle_steps: int = SETTLE_STEPS,
-                 physics: Physics = PAPER_PHYSICS, deterministic_pairs: bool = True):
-        if int(settle_steps) != settle_steps or settle_steps < 0:
+                 physics: Physics = PAPER_PHYSICS):
+        if isinstance(settle_steps, bool) or int(settle_steps) != settle_steps or settle_steps < 0:
             raise GaitError(f"settle_steps must be a whole number >= 0, got {settle_steps!r}")
         self.morphology = morphology
         self.settle_steps = int(settle_steps)
         self.physics = physics
-        self.deterministic_pairs = bool(deterministic_pairs)
         self._urdf = morphology.to_urdf()
         self._client = None
-        self._state = None
-        self._build()
+        self._urdf_path = None
+        self.plane = self.body = None
+        fd, self._urdf_path = tempfile.mkstemp(suffix=".urdf", prefix="quadlib-")
+        with os.fdopen(fd, "w") as handle:  # loadURDF reads a file: write ours once, privately
+            handle.write(self._urdf)
+        with silenced():
+            self._client = p.connect(p.DIRECT)
+        self._reset()  # built and settled now, so that ``body`` and ``plane`` can be inspected
 
     # -- building --------------------------------------------------------------------
-    def _build(self):
-        with silenced():
-            client = p.connect(p.DIRECT)
-        self._client = client
-        if self.deterministic_pairs:
-            p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=client)
+    def _reset(self):
+        """An empty world, then plane, body and the settle steps: the start of every run."""
+        client = self._client
+        if client is None:
+            raise RuntimeError("this World3D is closed")
+        p.resetSimulation(physicsClientId=client)
         if self.physics.time_step != TIME_STEP:
             p.setTimeStep(self.physics.time_step, physicsClientId=client)
         if self.physics.solver_iterations is not None:
@@ -130,31 +133,11 @@ class World3D:
         self.plane = p.createMultiBody(0, plane_shape, physicsClientId=client)
         if self.physics.ground_friction is not None:
             p.changeDynamics(self.plane, -1, lateralFriction=self.physics.ground_friction, physicsClientId=client)
-        self.body = self._load_body(client)
+        with silenced():
+            self.body = p.loadURDF(self._urdf_path, SPAWN_POSITION, physicsClientId=client)
+        step = p.stepSimulation
         for _ in range(self.settle_steps):
-            p.stepSimulation(physicsClientId=client)
-        if self.deterministic_pairs:
-            self._state = p.saveState(physicsClientId=client)  # once: each call leaks ~130 KB
-
-    def _load_body(self, client) -> int:
-        # loadURDF reads a file; write ours to a private temporary one (no shared path, no lock)
-        fd, path = tempfile.mkstemp(suffix=".urdf", prefix="quadlib-")
-        try:
-            with os.fdopen(fd, "w") as handle:
-                handle.write(self._urdf)
-            with silenced():
-                return p.loadURDF(path, SPAWN_POSITION, physicsClientId=client)
-        finally:
-            os.unlink(path)
-
-    def _reset(self):
-        if self._client is None:
-            raise RuntimeError("this World3D is closed")
-        if self.deterministic_pairs:
-            p.restoreState(self._state, physicsClientId=self._client)
-        else:
-            p.disconnect(self._client)
-            self._build()
+            step(physicsClientId=client)
 
     def close(self):
         if self._client is not None:
@@ -163,6 +146,12 @@ class World3D:
             except p.error:
                 pass
             self._client = None
+        if self._urdf_path is not None:
+            try:
+                os.unlink(self._urdf_path)
+            except OSError:
+                pass
+            self._urdf_path = None
 
     def __enter__(self):
         return self
@@ -289,7 +278,7 @@ class _Recorder:
 
 
 def simulate(gait, steps: int = EPISODE_STEPS, morphology: Morphology = PAPER_BODY,
-             physics: Physics = PAPER_PHYSICS, deterministic_pairs: bool = True, **rollout_options) -> Rollout:
-    """Build a fresh world, run one gait, close the world. See ``World3D.rollout``."""
-    with World3D(morphology, physics=physics, deterministic_pairs=deterministic_pairs) as world:
+             physics: Physics = PAPER_PHYSICS, **rollout_options) -> Rollout:
+    """Build a world, run one gait, close the world. See ``World3D.rollout``."""
+    with World3D(morphology, physics=physics) as world:
         return world.rollout(gait, steps=steps, **rollout_options)

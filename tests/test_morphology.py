@@ -56,7 +56,7 @@ def test_paper_links_have_no_inertial_origin_so_masses_sit_at_joint_frames():
 def test_paper_distal_capsule_hangs_0_08_below_the_knee():
     root = ET.fromstring(PAPER_BODY.to_urdf())
     dist = next(l for l in root.findall("link") if l.get("name") == "LF-dist")
-    assert dist.find("collision/origin").get("xyz") == "0 0 -0.08"
+    assert dist.find("collision/origin").get("xyz") == "0.0 0.0 -0.08"
 
 
 def test_conventional_hips_sit_at_the_leg_tops_with_masses_at_segment_centres():
@@ -76,11 +76,18 @@ def test_all_joints_are_continuous_about_y():
     assert {j.find("axis").get("xyz") for j in joints} == {"0 1 0"}
 
 
+def test_urdf_numbers_are_written_as_the_original_wrote_them():
+    """str() of the computed float: the last digit of -0.10500000000000001 changes every trajectory."""
+    root = ET.fromstring(PAPER_BODY.to_urdf())
+    prox = next(l for l in root.findall("link") if l.get("name") == "LH-prox")
+    assert prox.find("collision/origin").get("xyz") == "-0.13 0.08 -0.10500000000000001"
+
+
 def test_contact_block_keeps_the_originals_friction_and_inertia_scaling():
     root = ET.fromstring(PAPER_BODY.to_urdf())
     for link in root.findall("link"):
-        assert link.find("contact/lateral_friction").get("value") == "1"
-        assert link.find("contact/inertia_scaling").get("value") == "3"
+        assert link.find("contact/lateral_friction").get("value") == "1.0"
+        assert link.find("contact/inertia_scaling").get("value") == "3.0"
 
 
 def test_bad_morphology_names_the_field():

@@ -60,7 +60,7 @@ def tiny_sweep():
 
 def test_a_sweep_records_every_run_and_both_references(tiny_sweep):
     assert len(tiny_sweep["runs"]) == 2
-    assert set(tiny_sweep["reference"]["boogie"]) == {"quadlib", "original_physics"}
+    assert set(tiny_sweep["reference"]["boogie"]) == {"quadlib"}
 
 
 def test_a_sweep_is_the_same_in_parallel(tiny_sweep):

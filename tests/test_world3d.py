@@ -37,18 +37,12 @@ def test_fast_path_equals_the_recorded_rollout(world):
                           world.rollout("pacing", steps=SHORT).final_position)
 
 
-def test_original_procedure_is_deterministic_too():
-    a = simulate("trot", steps=SHORT, deterministic_pairs=False).final_position
-    b = simulate("trot", steps=SHORT, deterministic_pairs=False).final_position
-    assert a.tobytes() == b.tobytes()
-
-
 def test_one_array_command_equals_eight_per_joint_commands():
     """The original sent setJointMotorControl2 per joint; quadlib sends one array call."""
     gait = load_gait("trot")
     with World3D() as w:
         fast = w.final_position(gait, steps=SHORT)
-        p.restoreState(w._state, physicsClientId=w.client)
+        w._reset()
         rows = gait.targets(np.arange(SHORT - 200))[:, list(PAPER_INDEX_OF_URDF_JOINT)]
         for row in rows:
             for j in range(8):
@@ -95,15 +89,18 @@ def test_recorded_joint_angles_follow_the_commanded_targets(world):
     assert np.corrcoef(r.joint_angles[50:, 0], target[50:, 0])[0, 1] > 0.9
 
 
+class _UpsideDownWorld(World3D):
+    """Each run starts with the torso turned over (after the usual empty-world build)."""
+
+    def _reset(self):
+        super()._reset()
+        p.resetBasePositionAndOrientation(self.body, [0, 0, 0.4], p.getQuaternionFromEuler([np.pi, 0, 0]),
+                                          physicsClientId=self.client)
+
+
 def test_upside_down_torso_is_flagged_fell():
-    world = World3D(settle_steps=0)
-    try:
-        p.resetBasePositionAndOrientation(world.body, [0, 0, 0.4], p.getQuaternionFromEuler([np.pi, 0, 0]),
-                                          physicsClientId=world.client)
-        world._state = p.saveState(physicsClientId=world.client)
+    with _UpsideDownWorld(settle_steps=0) as world:
         r = world.rollout(load_gait("boogie").with_gene("force", 0.0), steps=200)
-    finally:
-        world.close()
     assert r.fell and not r.nonfinite
 
 

@@ -22,15 +22,15 @@ import time
 
 import numpy as np
 
-from quadlib._pybullet import p
-from quadlib._silence import silenced
+from quadlib.worlds._pybullet import p
+from quadlib.worlds._silence import silenced
 from quadlib.bounds import GeneBounds
 from quadlib.evolution import PoolEvaluator, SerialEvaluator, WorldSpec
-from quadlib.evolution.worlds import cached_world, fitness_of
+from quadlib.worlds.spec import cached_world, fitness_of
 from quadlib.fitness import abs_x_minus_abs_y
 from quadlib.gait import Gait
-from quadlib.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT
-from quadlib.world3d import EPISODE_STEPS, SETTLE_STEPS, SPAWN_POSITION
+from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT
+from quadlib.worlds.world3d import EPISODE_STEPS, SETTLE_STEPS, SPAWN_POSITION
 
 SPEC = WorldSpec("3d")
 N_GENOMES = 30
@@ -55,7 +55,7 @@ def seed_style_fitness(genome) -> float:
     lock, 200 settle steps, then 8 ``setJointMotorControl2`` calls per step.
 
     One deviation, so that the fitness is identical to quadlib's: deterministicOverlappingPairs=1 is set
-    (the original did not set it; without it the trajectories differ, see quadlib.world3d).
+    (the original did not set it; without it the trajectories differ, see quadlib.worlds.world3d).
     """
     gait = Gait(genome)
     with silenced():

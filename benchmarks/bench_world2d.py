@@ -35,7 +35,7 @@ from pymunk._chipmunk_cffi import lib
 from quadlib import load_gait
 from quadlib.bounds import GeneBounds
 from quadlib.gait import PAPER_GAITS, Gait
-from quadlib.world2d import EPISODE_STEPS, World2D
+from quadlib.worlds.world2d import EPISODE_STEPS, World2D
 
 
 def timed(fn, repeats: int) -> list[tuple[float, float]]:

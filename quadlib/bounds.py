@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .gait import GENE_NAMES, N_GENES, N_JOINTS, Gait, GaitError, as_gait
+from quadlib.gait import GENE_NAMES, N_GENES, N_JOINTS, Gait, GaitError, as_gait
 
 PAPER_FORCE_MAX = 5.0  # N*m
 PAPER_ANGLE_MAX = 25.0  # deg, for both max_angle and offset

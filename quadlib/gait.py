@@ -31,6 +31,8 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
+from quadlib.errors import GaitError  # re-exported: quadlib.gait.GaitError
+
 STEPS_PER_SECOND = 240  # pybullet's default time step, 1/240 s (never changed by the paper)
 
 LEGS = ("LH", "LF", "RH", "RF")  # left hind, left front, right hind, right front
@@ -41,10 +43,6 @@ GENE_NAMES = ("frequency", "force") + tuple(
 )
 N_JOINTS = len(JOINT_NAMES)
 N_GENES = len(GENE_NAMES)  # 26
-
-
-class GaitError(ValueError):
-    """A gait that cannot be built: the message names the gene, field or bound at fault."""
 
 
 def gene_index(name: str) -> int:

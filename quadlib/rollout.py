@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .fitness import all_fitnesses
-from .gait import Gait
+from quadlib.fitness import all_fitnesses
+from quadlib.gait import Gait
 
 
 @dataclass
@@ -81,3 +81,16 @@ class Rollout:
         name = self.gait.name or "gait"
         return (f"Rollout({self.world}, {name}, {self.steps} steps, final=({x:.3f}, {y:.3f}, {z:.3f}) m, "
                 f"fell={self.fell})")
+
+
+def format_table(rollouts: dict) -> str:
+    """The reproduce table: gait, frequency, final x and y, the three fitnesses, fell."""
+    header = (f"{'gait':<12} {'freq':>7} {'x (m)':>9} {'y (m)':>9} {'|x|-|y|':>9} {'x-|y|':>9} "
+              f"{'euclid':>9}  fell")
+    lines = [header, "-" * len(header)]
+    for name, r in rollouts.items():
+        f = r.fitness
+        x, y = r.final_position[0], r.final_position[1]
+        lines.append(f"{name:<12} {r.gait.frequency:>7.4g} {x:>9.3f} {y:>9.3f} {f['abs_x_minus_abs_y']:>9.3f} "
+                     f"{f['x_minus_abs_y']:>9.3f} {f['euclidean']:>9.3f}  {'yes' if r.fell else 'no'}")
+    return "\n".join(lines)

@@ -15,10 +15,10 @@ from quadlib.analysis import (MIN_COHERENCE, PHASE_TOLERANCE_DEG, SamplingError,
                               duty_factors, locomotion, mechanical_work, recommended_sample_every,
                               stride_frequency, synthetic_rollout, touchdowns)
 from quadlib.analysis.footfalls import debounce
-from quadlib.analysis_plots import plot_coupling, plot_coupling_table, plot_footfalls
+from quadlib.viz.analysis_plots import plot_coupling, plot_coupling_table, plot_footfalls
 from quadlib.gait import GaitError, hz, load_gait
-from quadlib.plots import phase_differences
-from quadlib.world3d import World3D
+from quadlib.viz.gait_plots import phase_differences
+from quadlib.worlds.world3d import World3D
 
 
 @pytest.fixture(autouse=True)

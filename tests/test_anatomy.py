@@ -1,14 +1,15 @@
-"""quadlib.anatomy: the legs' kinematic chain agrees with pybullet's, and the drawing shows it."""
+"""quadlib.viz.anatomy: the legs' kinematic chain agrees with pybullet's, and the drawing shows it."""
 
 import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from quadlib._pybullet import p
-from quadlib.anatomy import draw_body, foot_positions, leg_pose, plot_anatomy, settled_still
+from quadlib.worlds._pybullet import p
+from quadlib.body.kinematics import foot_positions, leg_pose
+from quadlib.viz.anatomy import draw_body, plot_anatomy, settled_still
 from quadlib.gait import LEGS, GaitError
-from quadlib.morphology import CONVENTIONAL_BODY, PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, URDF_LINKS
-from quadlib.world3d import World3D
+from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, URDF_LINKS
+from quadlib.worlds.world3d import World3D
 
 
 @pytest.fixture(autouse=True)
@@ -107,7 +108,7 @@ def test_an_unknown_view_is_named():
 
 
 def test_the_settled_still_is_a_picture():
-    from quadlib.render import Camera
+    from quadlib.viz.render import Camera
     image = settled_still(camera=Camera(width=64, height=48))
     assert image.shape == (48, 64, 3) and image.dtype == np.uint8
     assert image.std() > 0

@@ -1,11 +1,11 @@
-"""``python -m quadlib.beyond``: writes plain JSON with the command that made it; the saved results load."""
+"""``python -m quadlib.course.experiments.beyond``: writes plain JSON with the command that made it; the saved results load."""
 
 import json
 import pytest
 
-from quadlib.beyond.__main__ import main
-from quadlib.beyond.experiments import run_experiment
-from quadlib.beyond.results import EXPERIMENTS, load_result, result_path
+from quadlib.course.experiments.beyond.__main__ import main
+from quadlib.course.experiments.beyond.experiments import run_experiment
+from quadlib.course.experiments.beyond.results import EXPERIMENTS, load_result, result_path
 
 
 def test_the_result_records_the_exact_command(tmp_path, capsys):
@@ -13,7 +13,7 @@ def test_the_result_records_the_exact_command(tmp_path, capsys):
     argv = ["fidelity", "--out", str(out), "--seeds", "3", "--n-random", "1", "--steps", "300"]
     assert main(argv) == 0
     data = json.loads(out.read_text())
-    assert data["command"] == "python -m quadlib.beyond " + " ".join(argv)
+    assert data["command"] == "python -m quadlib.course.experiments.beyond " + " ".join(argv)
     assert data["settings"]["seed"] == 3 and len(data["labels"]) == 5
     default = next(a for a in load_result(out)["agreement"] if a["label"] == "50 it, dt 1/240 s")
     assert default["spearman"] == 1.0
@@ -41,7 +41,7 @@ def test_run_experiment_names_an_unknown_setting():
 def test_the_shipped_result_loads_and_says_how_it_was_made(name):
     data = load_result(name)
     assert data["experiment"] == name
-    assert data["command"].startswith(f"python -m quadlib.beyond {name} --out data/results/beyond_{name}.json")
+    assert data["command"].startswith(f"python -m quadlib.course.experiments.beyond {name} --out data/results/beyond_{name}.json")
 
 
 def test_an_unknown_experiment_name_is_refused():

@@ -3,13 +3,13 @@
 import numpy as np
 import pytest
 
-from quadlib.beyond import tasks
-from quadlib.beyond.coevolve import (BODY_GENE_NAMES, COEVOLUTION_GENE_NAMES, CoevolutionTask, coevolution_bounds,
+from quadlib.course.experiments.beyond import tasks
+from quadlib.course.experiments.beyond.coevolve import (BODY_GENE_NAMES, COEVOLUTION_GENE_NAMES, CoevolutionTask, coevolution_bounds,
                                      decode, decode_body, encode, encode_body)
 from quadlib.evolution import GAConfig, GeneticAlgorithm
 from quadlib.gait import GaitError, load_gait
-from quadlib.morphology import CONVENTIONAL_BODY, PAPER_BODY
-from quadlib.world3d import World3D
+from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_BODY
+from quadlib.worlds.world3d import World3D
 
 STEPS = 400
 

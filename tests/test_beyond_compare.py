@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from quadlib.beyond.budget import run_budget
-from quadlib.beyond.compare import CMAES, RandomSearch, compare_experiment, make_optimizer
+from quadlib.course.experiments.beyond.budget import run_budget
+from quadlib.course.experiments.beyond.compare import CMAES, RandomSearch, compare_experiment, make_optimizer
 from quadlib.bounds import GeneBounds
 from quadlib.evolution import SerialEvaluator, WorldSpec
 

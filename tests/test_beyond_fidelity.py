@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from quadlib.beyond.fidelity import DEFAULT, Fidelity, agreement, default_settings, genome_sample, measure
+from quadlib.course.experiments.beyond.fidelity import DEFAULT, Fidelity, agreement, default_settings, genome_sample, measure
 from quadlib.bounds import GeneBounds
 from quadlib.gait import hz, load_gait
 

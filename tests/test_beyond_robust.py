@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from quadlib.beyond.robust import (NOMINAL, PERTURBATION_RANGES, Perturbation, RobustTask, draw_perturbations,
+from quadlib.course.experiments.beyond.robust import (NOMINAL, PERTURBATION_RANGES, Perturbation, RobustTask, draw_perturbations,
                                    final_positions)
 from quadlib.gait import load_gait
-from quadlib.morphology import PAPER_BODY
-from quadlib.world3d import World3D
+from quadlib.body.morphology import PAPER_BODY
+from quadlib.worlds.world3d import World3D
 
 STEPS = 400
 
@@ -69,7 +69,7 @@ def test_friction_changes_where_a_gait_ends():
 
 
 def test_the_held_out_report_scores_each_gait_in_every_world_and_in_the_paper_world():
-    from quadlib.beyond.robust import held_out_report
+    from quadlib.course.experiments.beyond.robust import held_out_report
 
     perts = draw_perturbations(np.random.default_rng(2), 2)
     report = held_out_report({"trot": load_gait("trot")}, perts, steps=STEPS)["trot"]

@@ -1,11 +1,11 @@
-"""Ranks, Spearman's correlation and best-so-far curves (quadlib.beyond.stats)."""
+"""Ranks, Spearman's correlation and best-so-far curves (quadlib.course.experiments.beyond.stats)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from quadlib.beyond.stats import best_so_far, rankdata, spearman, spread, summary
+from quadlib.course.experiments.beyond.stats import best_so_far, rankdata, spearman, spread, summary
 
 
 def test_ranks_start_at_one_for_the_smallest():

@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from quadlib.cli import main
+from quadlib.cli.main import main
 
 
 def run_cli(*args):

@@ -1,4 +1,4 @@
-"""quadlib.draw2d: the 2D walker drawn with plain matplotlib (frames, GIFs, filmstrips, footfalls)."""
+"""quadlib.viz.draw2d: the 2D walker drawn with plain matplotlib (frames, GIFs, filmstrips, footfalls)."""
 
 import io
 
@@ -9,9 +9,9 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 from PIL import Image
 
-from quadlib import draw2d
-from quadlib.walker2d import BODY_NAMES
-from quadlib.world2d import World2D
+from quadlib.viz import draw2d
+from quadlib.worlds.walker2d import BODY_NAMES
+from quadlib.worlds.world2d import World2D
 
 STEPS = 440  # settle + 1 s of control
 

@@ -6,8 +6,8 @@ import sys
 
 import pytest
 
-from quadlib.cli import main
-from quadlib.evolution import worlds
+from quadlib.cli.main import main
+from quadlib.worlds import spec as worlds
 
 FAST = ["--population", "4", "--generations", "2", "--steps", "300", "--seed", "3"]
 

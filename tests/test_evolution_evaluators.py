@@ -11,7 +11,7 @@ from distributed import Client, LocalCluster
 from quadlib.bounds import GeneBounds
 from quadlib.evolution import (DaskEvaluator, ExecutorEvaluator, GAConfig, GeneticAlgorithm, PoolEvaluator,
                                SerialEvaluator, WorkerDiedError, WorldSpec, evolve)
-from quadlib.world3d import simulate
+from quadlib.worlds.world3d import simulate
 
 STEPS = 400  # short runs: the behaviour, not the gait, is under test
 SPEC = WorldSpec("3d", steps=STEPS)
@@ -105,7 +105,7 @@ def test_a_dying_dask_worker_fails_the_run_with_a_clear_message():
 
 
 def test_the_2d_walker_plugs_into_the_same_engine():
-    from quadlib.world2d import World2D
+    from quadlib.worlds.world2d import World2D
     spec = WorldSpec("2d", steps=STEPS)
     serial = evolve(spec, SMALL, generations=2, seed=7, stream=None)
     with PoolEvaluator(spec, workers=2) as pool:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from quadlib.evolution.operators import two_cut_crossover
-from quadlib.evolution_plots import (PARENT_COLORS, gene_origin, plot_comparison, plot_crossover, plot_curves,
+from quadlib.viz.evolution_plots import (PARENT_COLORS, gene_origin, plot_comparison, plot_crossover, plot_curves,
                                      plot_history, plot_selection, plot_swap_probability, selection_probabilities,
                                      swap_probability)
 

@@ -3,10 +3,10 @@
 import pytest
 
 from quadlib.evolution import EvolutionResult, WorldSpec
-from quadlib.evolved_gaits import (across_worlds, best_at, describe, first_generation_beating, format_rows,
+from quadlib.course.experiments.evolved_gaits import (across_worlds, best_at, describe, first_generation_beating, format_rows,
                                    format_worlds, paper_gait_fitness)
 from quadlib.gait import load_gait
-from quadlib.world3d import World3D
+from quadlib.worlds.world3d import World3D
 
 
 def records(bests):

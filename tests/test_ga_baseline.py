@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
-from quadlib.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves, random_search,
+from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves, random_search,
                                  summary)
 
 SPHERE = WorldSpec("sphere")

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from quadlib.gait import GaitError
-from quadlib.morphology import CONVENTIONAL_BODY, PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, URDF_LINKS, Morphology
+from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, URDF_LINKS, Morphology
 
 
 def test_shipped_urdf_equals_what_the_code_generates():

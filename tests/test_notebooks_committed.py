@@ -23,7 +23,7 @@ SYS_PATH = re.compile(r"\bsys\.path\b")
 TQDM_WIDGETS = re.compile(r"tqdm\.(auto|notebook)|from\s+tqdm\s+import\s+(auto|notebook)|tqdm_notebook")
 PYBULLET_GUI = re.compile(r"connect\s*\(\s*(\w+\.)?GUI\b|\b(p|pb|pybullet|bullet)\.GUI\b|GUI_SERVER|SHARED_MEMORY")
 WRAPPING_UP = re.compile(r"^#{1,6}\s*Wrapping up\b", re.IGNORECASE | re.MULTILINE)
-SELFCHECK = re.compile(r"\bquadlib\.selfcheck\b|from\s+quadlib\s+import\s+selfcheck\b")
+SELFCHECK = re.compile(r"\bquadlib\.course\.selfcheck\b|from\s+quadlib\.course\s+import\s+selfcheck\b")
 LONG_FLAG = re.compile(r"^RUN_LONG\s*=\s*False\b", re.MULTILINE)
 
 
@@ -101,7 +101,7 @@ def test_has_a_wrapping_up_section(path):
 
 @each_notebook
 def test_has_an_exercise_checked_by_quadlib_selfcheck(path):
-    assert cells_matching(path, SELFCHECK), f"{path.name}: give an exercise a check from quadlib.selfcheck"
+    assert cells_matching(path, SELFCHECK), f"{path.name}: give an exercise a check from quadlib.course.selfcheck"
 
 
 @each_notebook

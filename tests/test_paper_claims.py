@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quadlib.gait import PAPER_GAITS
-from quadlib.world3d import World3D
+from quadlib.worlds.world3d import World3D
 
 
 @pytest.fixture(scope="module")

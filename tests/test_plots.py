@@ -1,4 +1,4 @@
-"""quadlib.plots draws what a gait commands: the curves are Gait.targets in degrees, the clock its phases."""
+"""quadlib.viz.gait_plots draws what a gait commands: the curves are Gait.targets in degrees, the clock its phases."""
 
 import math
 
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from quadlib import JOINT_NAMES, GaitError, load_gait
-from quadlib.plots import (LEG_COLORS, period_steps, phase_differences, phase_report, plot_gait,
+from quadlib.viz.gait_plots import (LEG_COLORS, period_steps, phase_differences, phase_report, plot_gait,
                            plot_joint_targets, plot_phase_clock)
 
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from quadlib.selfcheck import nb01
+from quadlib.course.selfcheck import nb01
 
 
 def right(t, max_angle, offset, phase, frequency):

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from quadlib.evolution.operators import two_cut_crossover
-from quadlib.selfcheck import nb03
+from quadlib.course.selfcheck import nb03
 
 C = np.concatenate
 

@@ -1,7 +1,7 @@
 """Notebook 04's self-check: passes a right urdf_joint_genes, names the usual mistakes, never raises."""
 
-from quadlib.morphology import PAPER_INDEX_OF_URDF_JOINT
-from quadlib.selfcheck import nb04
+from quadlib.body.morphology import PAPER_INDEX_OF_URDF_JOINT
+from quadlib.course.selfcheck import nb04
 
 
 def right(j):

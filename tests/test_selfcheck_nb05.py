@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from quadlib.selfcheck import nb05
+from quadlib.course.selfcheck import nb05
 
 
 def problems(capsys) -> list[str]:

@@ -2,8 +2,8 @@
 
 import pytest
 
-from quadlib.evolved_gaits import first_generation_beating
-from quadlib.selfcheck import nb06
+from quadlib.course.experiments.evolved_gaits import first_generation_beating
+from quadlib.course.selfcheck import nb06
 
 
 def problems(capsys) -> list[str]:

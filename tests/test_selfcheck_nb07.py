@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from quadlib.selfcheck import nb07
+from quadlib.course.selfcheck import nb07
 
 
 def average_ranks(x):

@@ -1,13 +1,13 @@
-"""quadlib.sensitivity: seeded perturbations of body and ground, and the reproducible sweep."""
+"""quadlib.course.experiments.sensitivity: seeded perturbations of body and ground, and the reproducible sweep."""
 
 import numpy as np
 import pytest
 
 from quadlib.gait import GaitError
-from quadlib.morphology import PAPER_BODY
-from quadlib.sensitivity import (DEFAULT_GROUND_FRICTION, PERTURBATIONS, Perturbation, draw_perturbation,
+from quadlib.body.morphology import PAPER_BODY
+from quadlib.course.experiments.sensitivity import (DEFAULT_GROUND_FRICTION, PERTURBATIONS, Perturbation, draw_perturbation,
                                  load_results, run_gait, summarise, sweep)
-from quadlib.world3d import World3D
+from quadlib.worlds.world3d import World3D
 
 
 def test_a_perturbation_changes_only_its_own_fields_and_within_its_scale():
@@ -76,6 +76,6 @@ def test_the_summary_has_one_row_per_gait_kind_and_scale(tiny_sweep):
 
 def test_the_committed_sweep_says_which_command_made_it():
     results = load_results()
-    assert results["command"].startswith("python -m quadlib.sensitivity ")
+    assert results["command"].startswith("python -m quadlib.course.experiments.sensitivity ")
     assert len(results["runs"]) == (len(results["settings"]["gaits"]) * len(results["settings"]["kinds"])
                                     * len(results["settings"]["scales"]) * results["settings"]["n"])

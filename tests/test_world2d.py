@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from quadlib import Gait, GaitError, load_gait
-from quadlib.morphology import CONVENTIONAL_BODY, PAPER_BODY
-from quadlib.walker2d import BODY_NAMES, WALKER_GROUP, leg_layout, torso_moment
-from quadlib.world2d import EPISODE_STEPS, SETTLE_STEPS, Physics2D, World2D, pitch_quaternion, simulate2d
+from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_BODY
+from quadlib.worlds.walker2d import BODY_NAMES, WALKER_GROUP, leg_layout, torso_moment
+from quadlib.worlds.world2d import EPISODE_STEPS, SETTLE_STEPS, Physics2D, World2D, pitch_quaternion, simulate2d
 
 SHORT = 500  # steps: settle + 300 steps of control, enough for most behaviours here
 
@@ -68,7 +68,7 @@ def test_the_fast_loop_matches_pymunks_public_api_bit_for_bit(world):
 
 
 def test_another_process_gets_the_same_bits(world):
-    code = ("from quadlib.world2d import World2D; from quadlib import load_gait; "
+    code = ("from quadlib.worlds.world2d import World2D; from quadlib import load_gait; "
             f"print(World2D().final_position(load_gait('trot'), steps={SHORT}).tobytes().hex())")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == world.final_position(load_gait("trot"), steps=SHORT).tobytes().hex()
@@ -160,8 +160,8 @@ def test_moments_of_inertia_are_pybullets(body):
     import os
     import tempfile
 
-    from quadlib._pybullet import p
-    from quadlib._silence import silenced
+    from quadlib.worlds._pybullet import p
+    from quadlib.worlds._silence import silenced
 
     fd, path = tempfile.mkstemp(suffix=".urdf")
     with os.fdopen(fd, "w") as handle:
@@ -226,7 +226,7 @@ def test_torques_are_signed_and_within_the_gaits_force():
 
 
 def test_signed_torques_have_the_magnitude_pymunk_reports(world):
-    from quadlib.walker2d import TorqueReader
+    from quadlib.worlds.walker2d import TorqueReader
 
     walker = world.settled()
     walker.track(2.0)
@@ -297,7 +297,7 @@ def test_simulate2d_is_a_fresh_world_rollout(world):
 
 
 def test_the_cli_prints_the_same_json_as_3d(capsys, world):
-    from quadlib.cli import main
+    from quadlib.cli.main import main
 
     assert main(["simulate", "trot", "--world", "2d", "--json"]) == 0
     printed = json.loads(capsys.readouterr().out)

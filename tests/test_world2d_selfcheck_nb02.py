@@ -2,7 +2,7 @@
 
 import pytest
 
-from quadlib.selfcheck import nb02
+from quadlib.course.selfcheck import nb02
 
 
 def problems(capsys) -> list[str]:

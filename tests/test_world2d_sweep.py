@@ -1,11 +1,11 @@
-"""quadlib.sweep2d: a gait's distance over a force x frequency grid in the 2D world, saved and shipped for notebook 02."""
+"""quadlib.course.experiments.sweep2d: a gait's distance over a force x frequency grid in the 2D world, saved and shipped for notebook 02."""
 
 import numpy as np
 import pytest
 
 from quadlib import GaitError, load_gait
-from quadlib.sweep2d import Sweep, load_sweep, main, plot_sweep, sweep_force_frequency
-from quadlib.world2d import World2D
+from quadlib.course.experiments.sweep2d import Sweep, load_sweep, main, plot_sweep, sweep_force_frequency
+from quadlib.worlds.world2d import World2D
 
 STEPS = 400
 
@@ -40,7 +40,7 @@ def test_a_sweep_survives_a_round_trip_through_json(small, tmp_path):
 
 def test_the_shipped_sweep_says_how_it_was_made():
     shipped = load_sweep("nb02_sweep_trot")
-    assert shipped.command.startswith("python -m quadlib.sweep2d")
+    assert shipped.command.startswith("python -m quadlib.course.experiments.sweep2d")
     assert shipped.x.shape == (len(shipped.frequencies), len(shipped.forces))
     assert shipped.gait == load_gait("trot")
 

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from quadlib._pybullet import p
+from quadlib.worlds._pybullet import p
 from quadlib.gait import GaitError, load_gait
-from quadlib.morphology import CONVENTIONAL_BODY, PAPER_INDEX_OF_URDF_JOINT
-from quadlib.world3d import Physics, World3D, simulate
+from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_INDEX_OF_URDF_JOINT
+from quadlib.worlds.world3d import Physics, World3D, simulate
 
 SHORT = 700  # steps: 200 settle + 500 controlled, enough to tell behaviours apart
 

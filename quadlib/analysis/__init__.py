@@ -8,19 +8,19 @@
 - ``sampling``: the Nyquist guard (4 samples per cycle at least) and the analysed window.
 - ``synthetic``: rollouts with known answers. ``report``: ``analyse`` runs everything.
 
-Plots are in ``quadlib.analysis_plots``.
+Plots are in ``quadlib.viz.analysis_plots``.
 """
 
-from .coupling import (LEG_PAIRS, MIN_AMPLITUDE, MIN_COHERENCE, PATTERN_DESCRIPTIONS, PATTERNS,
+from quadlib.analysis.coupling import (LEG_PAIRS, MIN_AMPLITUDE, MIN_COHERENCE, PATTERN_DESCRIPTIONS, PATTERNS,
                        PHASE_TOLERANCE_DEG, Coupling, GaitName, LegRhythm, PairCoupling, classify,
                        classify_rollout, coupling, pattern_errors, wrap_deg)
-from .footfalls import contact_runs, contact_stride_frequency, duty_factors, rollout_duty_factors, touchdowns
-from .frequency import StrideFrequency, stride_frequency
-from .locomotion import Locomotion, cost_of_transport, locomotion, mechanical_work, torso_angles_deg
-from .report import PAPER_CLAIMS, GaitAnalysis, analyse, format_summary, paper_claims, paper_comparison
-from .sampling import (MIN_SAMPLES_PER_CYCLE, TRANSIENT_STEPS, SamplingError, SamplingWarning,
+from quadlib.analysis.footfalls import contact_runs, contact_stride_frequency, duty_factors, rollout_duty_factors, touchdowns
+from quadlib.analysis.frequency import StrideFrequency, stride_frequency
+from quadlib.analysis.locomotion import Locomotion, cost_of_transport, locomotion, mechanical_work, torso_angles_deg
+from quadlib.analysis.report import PAPER_CLAIMS, GaitAnalysis, analyse, format_summary, paper_claims, paper_comparison
+from quadlib.analysis.sampling import (MIN_SAMPLES_PER_CYCLE, TRANSIENT_STEPS, SamplingError, SamplingWarning,
                        recommended_sample_every, require_sampling, samples_per_cycle)
-from .signals import SIGNALS, leg_signals
-from .synthetic import TEXTBOOK_PHASES, synthetic_rollout
+from quadlib.analysis.signals import SIGNALS, leg_signals
+from quadlib.analysis.synthetic import TEXTBOOK_PHASES, synthetic_rollout
 
 __all__ = [name for name in dir() if not name.startswith("_")]

@@ -9,7 +9,7 @@ Measuring
     - ``phase_diff``: the phase of b minus the phase of a, from the averaged
       cross-spectrum, in degrees wrapped to [-180, 180): near 0 the two legs swing
       together, near +/-180 half a cycle apart (the convention of
-      ``quadlib.plots.phase_differences``, which reads the commanded phases);
+      ``quadlib.viz.gait_plots.phase_differences``, which reads the commanded phases);
     - ``coherence``: the magnitude-squared coherence at that frequency (0..1): 1
       when the pair keeps the same phase relation in every window, near 0 when it
       wanders (for independent noise about 1 / number of windows).
@@ -46,9 +46,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..gait import LEGS, GaitError
-from .sampling import TRANSIENT_STEPS, analysis_mask, require_sampling
-from .signals import SIGNAL_UNITS, WINDOW_CYCLES, leg_signals, window_coefficients
+from quadlib.gait import LEGS, GaitError
+from quadlib.analysis.sampling import TRANSIENT_STEPS, analysis_mask, require_sampling
+from quadlib.analysis.signals import SIGNAL_UNITS, WINDOW_CYCLES, leg_signals, window_coefficients
 
 # (leg a, leg b, kind): the six pairs, in the order tables show them
 LEG_PAIRS = (

@@ -13,8 +13,8 @@ import math
 
 import numpy as np
 
-from ..gait import LEGS, GaitError
-from .sampling import TRANSIENT_STEPS, analysis_mask
+from quadlib.gait import LEGS, GaitError
+from quadlib.analysis.sampling import TRANSIENT_STEPS, analysis_mask
 
 FLICKER_FRACTION = 0.1  # contacts or gaps shorter than this fraction of a cycle are merged: our choice
 

@@ -16,10 +16,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..gait import JOINT_NAMES, hz
-from .footfalls import contact_stride_frequency
-from .sampling import TRANSIENT_STEPS, analysis_mask, require_sampling
-from .signals import MOVING_JOINT_DEG, dominant_frequency
+from quadlib.gait import JOINT_NAMES, hz
+from quadlib.analysis.footfalls import contact_stride_frequency
+from quadlib.analysis.sampling import TRANSIENT_STEPS, analysis_mask, require_sampling
+from quadlib.analysis.signals import MOVING_JOINT_DEG, dominant_frequency
 
 
 @dataclass(frozen=True)

@@ -26,8 +26,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from .sampling import warn_sampling
-from .signals import rollout_morphology
+from quadlib.analysis.sampling import warn_sampling
+from quadlib.analysis.signals import rollout_morphology
 
 GRAVITY = 10.0  # m/s^2, the paper's |g|
 

@@ -15,7 +15,7 @@ import warnings
 
 import numpy as np
 
-from ..gait import GaitError, hz
+from quadlib.gait import GaitError, hz
 
 MIN_SAMPLES_PER_CYCLE = 4  # our choice; Nyquist's bare minimum is 2
 TRANSIENT_STEPS = 240  # steps (1 s) after control starts that rhythm analysis skips: our choice

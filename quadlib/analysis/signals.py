@@ -4,7 +4,7 @@ Four signals per leg (legs LH, LF, RH, RF), chosen with ``signal=``:
 
 - ``"foot"`` (default): the foot tip's fore-aft position in the torso frame (m),
   from the joint angles by forward kinematics of the rollout's body
-  (``quadlib.anatomy.foot_positions``). It sums what the hip and the knee do, so
+  (``quadlib.body.kinematics.foot_positions``). It sums what the hip and the knee do, so
   it is the leg's swing whichever joint does the work (on the paper's body the
   knees do most of it).
 - ``"hip"`` / ``"knee"``: the proximal / distal joint angle (deg).
@@ -20,9 +20,9 @@ import math
 
 import numpy as np
 
-from ..anatomy import DIST_COLUMNS, PROX_COLUMNS, foot_positions
-from ..gait import GaitError
-from ..morphology import PAPER_BODY, Morphology
+from quadlib.body.kinematics import DIST_COLUMNS, PROX_COLUMNS, foot_positions
+from quadlib.gait import GaitError
+from quadlib.body.morphology import PAPER_BODY, Morphology
 
 SIGNALS = ("foot", "hip", "knee", "contact")
 SIGNAL_UNITS = {"foot": "m", "hip": "deg", "knee": "deg", "contact": "1"}

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..gait import LEGS, GaitError, Gait
-from ..morphology import PAPER_BODY
-from ..rollout import Rollout
+from quadlib.gait import LEGS, GaitError, Gait
+from quadlib.body.morphology import PAPER_BODY
+from quadlib.rollout import Rollout
 
 TEXTBOOK_PHASES = {  # deg per leg LH, LF, RH, RF: the patterns of quadlib.analysis.coupling
     "pronk": (0.0, 0.0, 0.0, 0.0),

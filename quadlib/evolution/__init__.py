@@ -9,13 +9,13 @@
 - ``run``: ``evolve``, the loop that ties them together.
 """
 
-from .config import ConfigError, GAConfig
-from .checkpoint import CheckpointError
-from .evaluators import (DaskEvaluator, EvaluationError, Evaluator, ExecutorEvaluator, PoolEvaluator,
+from quadlib.evolution.config import ConfigError, GAConfig
+from quadlib.evolution.checkpoint import CheckpointError
+from quadlib.evolution.evaluators import (DaskEvaluator, EvaluationError, Evaluator, ExecutorEvaluator, PoolEvaluator,
                          SerialEvaluator, WorkerDiedError, make_evaluator)
-from .ga import GeneticAlgorithm
-from .run import EvolutionResult, evolve, load_result
-from .worlds import WORLDS, WorldError, WorldSpec
+from quadlib.evolution.ga import GeneticAlgorithm
+from quadlib.evolution.run import EvolutionResult, evolve, load_result
+from quadlib.worlds.spec import WORLDS, WorldError, WorldSpec
 
 __all__ = ["CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator", "EvolutionResult",
            "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "PoolEvaluator", "SerialEvaluator", "WORLDS",

@@ -13,47 +13,16 @@ non-finite fitness is written as ``null`` (it ranks as the worst either way).
 from __future__ import annotations
 
 import json
-import os
 import re
-import tempfile
 from pathlib import Path
 
-from ..gait import GENE_NAMES
+from quadlib.errors import CheckpointError
+from quadlib.io import write_json_atomic  # noqa: F401  (re-exported for older imports)
+from quadlib.gait import GENE_NAMES
 
 FORMAT = "quadlib.evolution.checkpoint"
 VERSION = 1
 COMPARED = ("ga", "world", "seed")  # the settings a resume must match (not the number of generations)
-
-
-class CheckpointError(ValueError):
-    """A checkpoint that cannot be read or does not match the run asking for it."""
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def write_json_atomic(path, data) -> None:
-    """Write ``data`` as JSON to ``path`` via a temporary file and ``os.replace``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it private (0600); a result is an ordinary file
-        with os.fdopen(fd, "w") as handle:
-            json.dump(data, handle, allow_nan=False)
-            handle.write("\n")
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
 
 
 def save_checkpoint(path, settings: dict, state: dict) -> None:

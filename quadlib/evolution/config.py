@@ -16,17 +16,14 @@ import importlib
 from dataclasses import dataclass, field, fields, replace
 from typing import Callable
 
-from ..bounds import PAPER_FREQUENCY, GeneBounds
-from . import operators
+from quadlib.errors import ConfigError
+from quadlib.bounds import PAPER_FREQUENCY, GeneBounds
+from quadlib.evolution import operators
 
 PAPER_POPULATION = 30
 PAPER_ELITES = 2
 PAPER_PAIRS = 9  # 18 children: the paper's "60% of the creatures in the next epoch"
 PAPER_MUTATION_RATE = 0.01  # per child
-
-
-class ConfigError(ValueError):
-    """A GA setting that cannot work; the message names the field."""
 
 
 def _resolve(value, registry: dict, field_name: str) -> Callable:

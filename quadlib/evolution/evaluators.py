@@ -25,15 +25,8 @@ from concurrent.futures import BrokenExecutor, Executor, ProcessPoolExecutor
 
 import numpy as np
 
-from .worlds import WorldSpec, fitness_of, fitness_of_many, warm_up
-
-
-class EvaluationError(RuntimeError):
-    """Evaluating a generation failed; the message says why."""
-
-
-class WorkerDiedError(EvaluationError):
-    """A worker process died while evaluating."""
+from quadlib.errors import EvaluationError, WorkerDiedError
+from quadlib.worlds.spec import WorldSpec, fitness_of, fitness_of_many, warm_up
 
 
 def as_batch(genomes) -> np.ndarray:

@@ -23,13 +23,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .config import GAConfig
-from .operators import random_genomes, ranking_key
-
-
-def _finite_or_none(value) -> float | None:
-    value = float(value)
-    return value if np.isfinite(value) else None
+from quadlib.io import floats_from_json, json_float
+from quadlib.evolution.config import GAConfig
+from quadlib.evolution.operators import random_genomes, ranking_key
 
 
 def generation_record(generation: int, fitness: np.ndarray, evaluations: int, best_genome) -> dict:
@@ -37,9 +33,9 @@ def generation_record(generation: int, fitness: np.ndarray, evaluations: int, be
     finite = fitness[np.isfinite(fitness)]
     return {
         "generation": generation,
-        "best_fitness": _finite_or_none(finite.max()) if finite.size else None,
-        "mean_fitness": _finite_or_none(finite.mean()) if finite.size else None,
-        "worst_fitness": _finite_or_none(finite.min()) if finite.size else None,
+        "best_fitness": json_float(finite.max()) if finite.size else None,
+        "mean_fitness": json_float(finite.mean()) if finite.size else None,
+        "worst_fitness": json_float(finite.min()) if finite.size else None,
         "evaluations": int(evaluations),
         "nonfinite": int(fitness.size - finite.size),
         "best_genome": [float(g) for g in best_genome],
@@ -140,7 +136,7 @@ class GeneticAlgorithm:
         return {
             "generation": self.generation,
             "population": None if self.population is None else self.population.tolist(),
-            "fitness": None if self.fitness is None else [_finite_or_none(f) for f in self.fitness],
+            "fitness": None if self.fitness is None else [json_float(f) for f in self.fitness],
             "rng": self.rng.bit_generator.state,
             "history": self.history,
         }
@@ -152,7 +148,7 @@ class GeneticAlgorithm:
             self.population = self.fitness = None
         else:
             self.population = np.array(state["population"], dtype=float)
-            self.fitness = np.array([np.nan if f is None else f for f in state["fitness"]], dtype=float)
+            self.fitness = floats_from_json(state["fitness"])
         rng_state = state["rng"]
         bit_generator = getattr(np.random, rng_state["bit_generator"])()
         bit_generator.state = rng_state

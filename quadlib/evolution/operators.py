@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..bounds import GeneBounds
+from quadlib.bounds import GeneBounds
 
 
 def random_genomes(rng: np.random.Generator, bounds: GeneBounds, n: int) -> np.ndarray:

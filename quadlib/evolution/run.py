@@ -22,12 +22,12 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .checkpoint import check_settings, load_checkpoint, save_checkpoint, write_json_atomic
-from .config import GAConfig
-from .evaluators import EvaluationError, Evaluator, make_evaluator
-from .ga import GeneticAlgorithm
-from .progress import Progress
-from .worlds import WorldSpec
+from quadlib.evolution.checkpoint import check_settings, load_checkpoint, save_checkpoint, write_json_atomic
+from quadlib.evolution.config import GAConfig
+from quadlib.evolution.evaluators import EvaluationError, Evaluator, make_evaluator
+from quadlib.evolution.ga import GeneticAlgorithm
+from quadlib.evolution.progress import Progress
+from quadlib.worlds.spec import WorldSpec
 
 
 def run_settings(spec: WorldSpec, config: GAConfig, seed) -> dict:

@@ -1,9 +1,0 @@
-"""Import pybullet once, quietly (its import prints a build-time banner from C)."""
-
-from ._silence import silenced
-
-with silenced():
-    import pybullet  # noqa: E402
-    import pybullet_data  # noqa: E402,F401
-
-p = pybullet

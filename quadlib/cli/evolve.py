@@ -1,0 +1,177 @@
+"""``python -m quadlib evolve``: run the paper's GA from the command line.
+
+::
+
+    python -m quadlib evolve --world 3d --frequency 0.12 --fitness abs_x_minus_abs_y \\
+        --population 30 --generations 20 --seed 1 --workers 2 --out run.json \\
+        [--checkpoint run.ckpt.json] [--resume] [--steps 2500] [--scheduler tcp://host:8786]
+        [--mutation point|gaussian] [--mutation-rate P]
+
+``--out`` gets ``{"history": [...], "best_genome": [26 numbers], "best_fitness", "config", "command"}``;
+replay the best with ``python -m quadlib simulate run.json``. The option names are a contract.
+Bad arguments exit with status 2 and one line on stderr; a failed run (a worker died) with 1.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shlex
+import sys
+from pathlib import Path
+
+from quadlib.evolution.operators import MUTATIONS
+from quadlib.fitness import FITNESSES
+from quadlib.gait import GaitError
+
+EXIT_BAD_INPUT = 2
+EXIT_RUN_FAILED = 1
+
+
+def _whole(minimum: int):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"expected a number >= {minimum}, got {value}")
+        return value
+    return parse
+
+
+def _real(accept, expected: str):
+    """An argparse type: a float for which ``accept(value)`` holds, else "expected <expected>"."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not accept(value):
+            raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}")
+        return value
+    return parse
+
+
+_frequency = _real(lambda v: math.isfinite(v) and v > 0, "a positive number of rad/step")
+_probability = _real(lambda v: 0.0 <= v <= 1.0, "a probability in [0, 1]")
+
+
+DEFAULT_RATES = {"point": 0.01, "gaussian": 0.1}  # the paper's per-child rate; ours per gene
+
+
+def add_parser(subparsers) -> argparse.ArgumentParser:
+    """Register ``evolve`` on the CLI's sub-parsers."""
+    ev = subparsers.add_parser("evolve", help="evolve a gait with the paper's genetic algorithm",
+                               description=__doc__.split("\n\n")[0])
+    ev.add_argument("--world", choices=("3d", "2d"), default="3d", help="the world to evolve in (default 3d)")
+    ev.add_argument("--frequency", type=_frequency, default=0.12,
+                    help="the fixed frequency, rad/step (default 0.12, the paper's Trot)")
+    ev.add_argument("--fitness", choices=tuple(FITNESSES), default="abs_x_minus_abs_y",
+                    help="fitness of the final position (default abs_x_minus_abs_y, the paper's code)")
+    ev.add_argument("--population", type=_whole(1), default=30, help="individuals per generation (default 30)")
+    ev.add_argument("--generations", type=_whole(1), default=20, help="generations in all (default 20)")
+    ev.add_argument("--seed", type=_whole(0), default=1, help="random seed (default 1)")
+    ev.add_argument("--workers", type=_whole(1), default=None,
+                    help="processes evaluating in parallel (default 1: serial)")
+    ev.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="evaluate on a Dask cluster instead (e.g. tcp://10.0.0.5:8786)")
+    ev.add_argument("--mutation", choices=tuple(MUTATIONS), default="point",
+                    help="mutation operator (default point: the paper's; gaussian: small steps, not the paper's)")
+    ev.add_argument("--mutation-rate", type=_probability, default=None,
+                    help="per child for point (default 0.01, the paper's), per gene for gaussian (default 0.1)")
+    ev.add_argument("--steps", type=_whole(1), default=2500, help="simulation steps per evaluation (default 2500)")
+    ev.add_argument("--out", required=True, type=Path, metavar="FILE", help="the result, JSON")
+    ev.add_argument("--checkpoint", type=Path, default=None, metavar="FILE",
+                    help="the run's state after every generation, JSON")
+    ev.add_argument("--resume", action="store_true", help="continue the run saved in --checkpoint")
+    ev.add_argument("--quiet", action="store_true", help="no progress lines")
+    ev.set_defaults(handler=run)
+    return ev
+
+
+def command_line(args) -> str:
+    """The canonical command that reproduces ``args`` (saved in the result)."""
+    words = ["python", "-m", "quadlib", "evolve", "--world", args.world, "--frequency", repr(args.frequency),
+             "--fitness", args.fitness, "--population", str(args.population), "--generations",
+             str(args.generations), "--seed", str(args.seed), "--steps", str(args.steps)]
+    if args.mutation != "point" or args.mutation_rate is not None:
+        words += ["--mutation", args.mutation, "--mutation-rate", repr(mutation_rate(args))]
+    if args.workers is not None:
+        words += ["--workers", str(args.workers)]
+    if args.scheduler:
+        words += ["--scheduler", args.scheduler]
+    words += ["--out", str(args.out)]
+    if args.checkpoint is not None:
+        words += ["--checkpoint", str(args.checkpoint)]
+    return shlex.join(words)
+
+
+def mutation_rate(args) -> float:
+    return DEFAULT_RATES[args.mutation] if args.mutation_rate is None else args.mutation_rate
+
+
+def _error(message: str, status: int = EXIT_BAD_INPUT) -> int:
+    print(f"quadlib: error: {message}", file=sys.stderr)
+    return status
+
+
+def _check_writable(path: Path, what: str) -> str | None:
+    if path.is_dir():
+        return f"{what} {path} is a folder, not a file"
+    if path.parent.exists() and not path.parent.is_dir():
+        return f"{what} {path}: {path.parent} is not a folder"
+    return None
+
+
+def run(args) -> int:
+    """Run ``evolve`` from parsed arguments; returns the exit status."""
+    from quadlib.evolution import (CheckpointError, ConfigError, EvaluationError, GAConfig, WorldError, WorldSpec,
+                            evolve)
+
+    if args.resume and args.checkpoint is None:
+        return _error("--resume needs --checkpoint FILE (the run to continue)")
+    if args.scheduler and args.workers is not None:
+        return _error("give --workers (local processes) or --scheduler (a Dask cluster), not both")
+    for path, what in ((args.out, "--out"), (args.checkpoint, "--checkpoint")):
+        problem = path is not None and _check_writable(path, what)
+        if problem:
+            return _error(problem)
+    try:
+        spec = WorldSpec(world=args.world, steps=args.steps, fitness=args.fitness)
+        spec.world_class()  # a world that is not there fails now, not in a worker
+        config = GAConfig.paper(frequency=args.frequency, population=args.population, mutation=args.mutation,
+                                mutation_rate=mutation_rate(args))
+    except (WorldError, ConfigError, GaitError) as exc:
+        return _error(str(exc))
+    client = None
+    if args.scheduler:
+        try:
+            from distributed import Client
+        except ImportError:
+            return _error("--scheduler needs Dask: pip install distributed")
+        try:
+            client = Client(args.scheduler, timeout=20)
+        except (OSError, TimeoutError, ValueError) as exc:
+            return _error(f"cannot reach the Dask scheduler at {args.scheduler}: {exc}")
+    try:
+        result = evolve(spec, config, generations=args.generations, seed=args.seed, workers=args.workers or 1,
+                        client=client, checkpoint=args.checkpoint, resume=args.resume,
+                        stream=None if args.quiet else sys.stdout)
+    except CheckpointError as exc:
+        return _error(str(exc))
+    except (EvaluationError, OSError) as exc:
+        return _error(str(exc), EXIT_RUN_FAILED)
+    finally:
+        if client is not None:
+            client.close()
+    result.extras["command"] = command_line(args)
+    try:
+        result.save(args.out)
+    except OSError as exc:
+        return _error(f"cannot write --out {args.out}: {exc.strerror}", EXIT_RUN_FAILED)
+    if not args.quiet:
+        best = "n/a" if result.best_fitness is None else f"{result.best_fitness:.4f}"
+        print(f"best {args.fitness} = {best} after {args.generations} generations; wrote {args.out} "
+              f"(replay: python -m quadlib simulate {shlex.quote(str(args.out))})")
+    return 0

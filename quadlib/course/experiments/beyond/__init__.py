@@ -1,0 +1,30 @@
+"""Beyond the paper: the experiments of notebook 07.
+
+- ``coevolve``: body genes beside the gait genes (``decode`` -> (Gait, Morphology)),
+  one cached world per body, against gait-only evolution at equal evaluations.
+- ``compare``: the paper's GA against CMA-ES (``cma``) and random search.
+- ``robust``: fitness averaged over perturbed worlds (friction, masses); held-out tests.
+- ``fidelity``: solver iterations and time step against time and rank agreement.
+- ``stats``: ranks, Spearman's correlation, best-so-far curves and their spread.
+- ``budget``: any ask/tell optimiser for a fixed number of evaluations.
+- ``tasks``: evaluators for genomes that need their own worlds (process pools welcome).
+- ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
+- ``plots`` and ``report``: the notebook's figures and text tables.
+
+Run the long experiments with ``python -m quadlib.course.experiments.beyond <experiment> --out FILE``.
+"""
+
+from quadlib.course.experiments.beyond.budget import BudgetRun, run_budget
+from quadlib.course.experiments.beyond.coevolve import (BODY_GENE_NAMES, BODY_GENES, COEVOLUTION_GENE_NAMES, CoevolutionTask, coevolution_bounds,
+                       decode, decode_body, encode, encode_body)
+from quadlib.course.experiments.beyond.compare import CMAES, RandomSearch, make_optimizer
+from quadlib.course.experiments.beyond.fidelity import Fidelity
+from quadlib.course.experiments.beyond.results import load_result
+from quadlib.course.experiments.beyond.robust import NOMINAL, Perturbation, RobustTask, draw_perturbations
+from quadlib.course.experiments.beyond.stats import best_so_far, rankdata, spearman
+from quadlib.course.experiments.beyond.tasks import TaskEvaluator
+
+__all__ = ["BODY_GENES", "BODY_GENE_NAMES", "BudgetRun", "CMAES", "COEVOLUTION_GENE_NAMES", "CoevolutionTask",
+           "Fidelity", "NOMINAL", "Perturbation", "RandomSearch", "RobustTask", "TaskEvaluator", "best_so_far",
+           "coevolution_bounds", "decode", "decode_body", "draw_perturbations", "encode", "encode_body",
+           "load_result", "make_optimizer", "rankdata", "run_budget", "spearman"]

@@ -1,0 +1,238 @@
+"""How sensitive the paper's gaits are to tiny changes of the body and the ground.
+
+A *perturbation* multiplies some numbers by ``1 + scale * u``, one ``u`` drawn
+uniformly from [-1, 1] for each number:
+
+- ``"mass"``: the torso, proximal and distal masses (``Morphology``);
+- ``"geometry"``: the torso's three sides and the capsules' lengths and radii;
+- ``"friction"``: the ground's lateral friction (pybullet's default 0.5;
+  ``Physics(ground_friction=0.5)`` gives the same bits as leaving it unset).
+
+Each perturbed run builds its own world and records the final position, the net
+distance, the paper's fitness |x| - |y| and the name the gait classifier gives.
+Random draws come from ``numpy.random.default_rng([seed, gait, kind, scale])``:
+the same seed gives the same runs, in any order, serial or parallel.
+
+The committed sweep was made with (1080 perturbed runs, 7.5 minutes on one core of a busy machine)::
+
+    python -m quadlib.course.experiments.sensitivity --n 30 --out data/results/paper_sensitivity.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from quadlib.gait import PAPER_GAITS, GaitError, as_gait
+from quadlib.body.morphology import PAPER_BODY, Morphology
+from quadlib.worlds.world3d import PAPER_PHYSICS, Physics, World3D
+
+DEFAULT_GROUND_FRICTION = 0.5  # pybullet's default lateral friction of the plane
+PERTURBATIONS = {
+    "mass": ("torso_mass", "prox_mass", "dist_mass"),
+    "geometry": ("torso_length", "torso_width", "torso_height", "prox_length", "prox_radius", "dist_length",
+                 "dist_radius"),
+    "friction": ("ground_friction",),
+}
+KINDS = tuple(PERTURBATIONS)
+SWEEP_SCALES = (0.001, 0.01, 0.05)  # relative: 0.1 %, 1 %, 5 %
+RESULTS_FILE = "paper_sensitivity.json"
+
+
+@dataclass(frozen=True)
+class Perturbation:
+    """Multiplicative factors for some fields of the body (or the ground's friction)."""
+
+    kind: str
+    scale: float
+    factors: dict = field(default_factory=dict)  # field -> factor
+
+    def apply(self, morphology: Morphology = PAPER_BODY, physics: Physics = PAPER_PHYSICS):
+        """The perturbed (morphology, physics)."""
+        body = {k: v for k, v in self.factors.items() if k != "ground_friction"}
+        if "ground_friction" in self.factors:
+            base = DEFAULT_GROUND_FRICTION if physics.ground_friction is None else physics.ground_friction
+            physics = Physics(time_step=physics.time_step, solver_iterations=physics.solver_iterations,
+                              ground_friction=base * self.factors["ground_friction"], gravity=physics.gravity)
+        return (morphology.scaled(**body) if body else morphology), physics
+
+
+def draw_perturbation(kind: str, scale: float, rng: np.random.Generator) -> Perturbation:
+    """A random perturbation of one kind: each field times ``1 + scale * U(-1, 1)``."""
+    if kind not in PERTURBATIONS:
+        raise GaitError(f"unknown perturbation kind {kind!r}; kinds are {list(PERTURBATIONS)}")
+    if not 0 <= scale < 1:
+        raise GaitError(f"a perturbation scale is a fraction in [0, 1), got {scale!r}")
+    fields = PERTURBATIONS[kind]
+    u = rng.uniform(-1.0, 1.0, len(fields))
+    return Perturbation(kind, float(scale), {f: float(1 + scale * v) for f, v in zip(fields, u)})
+
+
+def _sample_every(gait) -> int:
+    from quadlib.analysis import recommended_sample_every
+    return min(4, recommended_sample_every(gait.frequency))
+
+
+def run_gait(gait, morphology: Morphology = PAPER_BODY, physics: Physics = PAPER_PHYSICS,
+             classify: bool = True) -> dict:
+    """One full run: final (x, y), net distance, |x| - |y| and (optionally) the classifier's name."""
+    from quadlib.analysis import classify_rollout
+
+    gait = as_gait(gait)
+    with World3D(morphology, physics=physics) as world:
+        if classify:
+            rollout = world.rollout(gait, sample_every=_sample_every(gait))
+            x, y = rollout.final_position[:2]
+            name = classify_rollout(rollout).name
+        else:
+            x, y = world.final_position(gait)[:2]
+            name = None
+    x, y = float(x), float(y)
+    return {"x": x, "y": y, "distance": math.hypot(x, y), "abs_x_minus_abs_y": abs(x) - abs(y), "name": name}
+
+
+def run_perturbed(gait, perturbation: Perturbation, classify: bool = True) -> dict:
+    """One run of a gait on a perturbed body or ground, with the perturbation recorded."""
+    morphology, physics = perturbation.apply()
+    record = {"kind": perturbation.kind, "scale": perturbation.scale, "factors": perturbation.factors}
+    record.update(run_gait(gait, morphology, physics, classify=classify))
+    return record
+
+
+def perturbation_sample(gait, n: int = 15, kinds=KINDS, scale: float = 0.01, seed: int = 0,
+                        classify: bool = True) -> list[dict]:
+    """``n`` perturbed runs of one gait, cycling through ``kinds`` (a small live sample)."""
+    gait = as_gait(gait)
+    rng = np.random.default_rng(seed)
+    return [run_perturbed(gait, draw_perturbation(kinds[i % len(kinds)], scale, rng), classify)
+            for i in range(n)]
+
+
+def magnitude_ladder(gait, field_name: str = "torso_mass", exponents=range(1, 10)) -> list[dict]:
+    """Runs with one body field times ``1 + 10**-k`` for each k: how small a change still matters."""
+    gait = as_gait(gait)
+    rows = []
+    for k in exponents:
+        body = PAPER_BODY.scaled(**{field_name: 1 + 10.0 ** -k})
+        rows.append({"relative_change": 10.0 ** -k, **run_gait(gait, body, classify=False)})
+    return rows
+
+
+# -- the sweep ------------------------------------------------------------------------------
+def _task(args):
+    gait_name, kind, scale, seeds = args
+    rng = np.random.default_rng(seeds)
+    gait = as_gait(gait_name)
+    return run_perturbed(gait, draw_perturbation(kind, scale, rng)) | {"gait": gait_name}
+
+
+def _tasks(gaits, n, kinds, scales, seed):
+    tasks = []
+    for g, name in enumerate(gaits):
+        for k, kind in enumerate(kinds):
+            for s, scale in enumerate(scales):
+                for i in range(n):
+                    tasks.append((name, kind, scale, [seed, g, k, s, i]))
+    return tasks
+
+
+def sweep(gaits=PAPER_GAITS, n: int = 30, kinds=KINDS, scales=SWEEP_SCALES, seed: int = 0, workers: int = 1,
+          progress=None) -> dict:
+    """Perturbed runs of each gait for each kind and scale, plus the unperturbed runs.
+
+    Returns a JSON-ready dict: ``settings``, ``reference`` (per gait: the unperturbed
+    ``quadlib`` run) and ``runs`` (one record per perturbed run).
+    """
+    gaits, kinds, scales = list(gaits), list(kinds), [float(s) for s in scales]
+    started = time.perf_counter()
+    reference = {name: {"quadlib": run_gait(name)} for name in gaits}
+    tasks = _tasks(gaits, n, kinds, scales, seed)
+    if workers > 1:
+        with ProcessPoolExecutor(workers) as pool:
+            runs = list(pool.map(_task, tasks, chunksize=8))
+    else:
+        runs = []
+        for i, task in enumerate(tasks):
+            runs.append(_task(task))
+            if progress and (i + 1) % 50 == 0:
+                progress(f"{i + 1}/{len(tasks)} runs, {time.perf_counter() - started:.0f} s")
+    return {"settings": {"gaits": gaits, "n": n, "kinds": kinds, "scales": scales, "seed": seed,
+                         "perturbations": {k: list(PERTURBATIONS[k]) for k in kinds}},
+            "reference": reference, "runs": runs, "seconds": round(time.perf_counter() - started, 1)}
+
+
+def summarise(results: dict) -> list[dict]:
+    """One row per (gait, kind, scale): the spread of distances and how often the classifier's name held."""
+    rows = []
+    settings = results["settings"]
+    for gait in settings["gaits"]:
+        ref = results["reference"][gait]["quadlib"]
+        for kind in settings["kinds"]:
+            for scale in settings["scales"]:
+                runs = [r for r in results["runs"] if r["gait"] == gait and r["kind"] == kind and r["scale"] == scale]
+                d = np.array([r["distance"] for r in runs])
+                f = np.array([r["abs_x_minus_abs_y"] for r in runs])
+                rows.append({"gait": gait, "kind": kind, "scale": scale, "n": len(runs),
+                             "reference_distance": ref["distance"], "median": float(np.median(d)),
+                             "p10": float(np.percentile(d, 10)), "p90": float(np.percentile(d, 90)),
+                             "min": float(d.min()), "max": float(d.max()),
+                             "reference_fitness": ref["abs_x_minus_abs_y"], "fitness_p10": float(np.percentile(f, 10)),
+                             "fitness_median": float(np.median(f)), "fitness_p90": float(np.percentile(f, 90)),
+                             "same_name": float(np.mean([r["name"] == ref["name"] for r in runs]))})
+    return rows
+
+
+def format_summary(rows) -> str:
+    """Distance (m) and fitness |x| - |y| (m): the unperturbed value, then 10th, 50th, 90th percentiles."""
+    header = (f"{'gait':11}{'kind':9}{'scale':>6}{'n':>4} | {'distance: ref':>13}{'p10':>7}{'p50':>7}{'p90':>7} | "
+              f"{'|x|-|y|: ref':>12}{'p10':>7}{'p50':>7}{'p90':>7} | same name")
+    lines = [header, "-" * len(header)]
+    for r in rows:
+        lines.append(f"{r['gait']:11}{r['kind']:9}{r['scale']:6.3g}{r['n']:4} | {r['reference_distance']:13.2f}"
+                     f"{r['p10']:7.2f}{r['median']:7.2f}{r['p90']:7.2f} | {r['reference_fitness']:12.2f}"
+                     f"{r['fitness_p10']:7.2f}{r['fitness_median']:7.2f}{r['fitness_p90']:7.2f} | "
+                     f"{r['same_name']:.0%}")
+    return "\n".join(lines)
+
+
+def load_results(path=None) -> dict:
+    """The committed sweep (data/results/paper_sensitivity.json), or a file written by ``main``."""
+    if path is None:
+        text = resources.files("quadlib.data").joinpath("results", RESULTS_FILE).read_text()
+    else:
+        text = Path(path).read_text()
+    return json.loads(text)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m quadlib.course.experiments.sensitivity", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--n", type=int, default=30, help="perturbed runs per gait, kind and scale (default 30)")
+    parser.add_argument("--scales", type=float, nargs="+", default=list(SWEEP_SCALES))
+    parser.add_argument("--kinds", nargs="+", choices=KINDS, default=list(KINDS))
+    parser.add_argument("--gaits", nargs="+", default=list(PAPER_GAITS))
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--workers", type=int, default=1, help="processes (default 1)")
+    parser.add_argument("--out", type=Path, required=True, help="JSON file to write")
+    args = parser.parse_args(argv)
+    command = "python -m quadlib.course.experiments.sensitivity " + " ".join(argv if argv is not None else sys.argv[1:])
+    results = sweep(args.gaits, args.n, args.kinds, args.scales, args.seed, args.workers,
+                    progress=lambda m: print(m, flush=True))
+    results = {"command": command, **results}
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(results, indent=1) + "\n")
+    print(format_summary(summarise(results)))
+    print(f"wrote {args.out} in {results['seconds']} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

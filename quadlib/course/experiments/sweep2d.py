@@ -1,0 +1,187 @@
+"""Sweep a gait's force and frequency in the 2D world: a distance map (notebook 02).
+
+Each cell of the map is one run of the gait with its ``force`` (N*m) and
+``frequency`` (rad/step) genes replaced, everything else kept; the value stored
+is the torso's final x (m, signed: most of the paper's gaits walk towards -x).
+The paper's fitness in 2D is |x| (there is no y).
+
+Command line (writes the JSON that notebook 02 loads)::
+
+    python -m quadlib.course.experiments.sweep2d --gait trot --forces 0.25 5 40 --frequencies 0.02 0.4 40 \\
+        --workers 2 --out data/results/nb02_sweep_trot.json
+
+``--forces LOW HIGH N`` and ``--frequencies LOW HIGH N`` are ``numpy.linspace`` grids.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shlex
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from quadlib.gait import Gait, GaitError, as_gait, resolve_gait
+from quadlib.io import saved_json_text
+from quadlib.worlds.world2d import EPISODE_STEPS, World2D
+
+
+@dataclass
+class Sweep:
+    """A force x frequency map of final x positions.
+
+    ``x[i, j]`` is the final x (m) with ``frequencies[i]`` and ``forces[j]``.
+    """
+
+    gait: Gait
+    forces: np.ndarray  # N*m
+    frequencies: np.ndarray  # rad/step
+    x: np.ndarray  # (len(frequencies), len(forces)) m
+    steps: int = EPISODE_STEPS
+    command: str | None = None  # how the saved file was made
+    seconds: float | None = None  # wall time it took
+
+    @property
+    def distance(self) -> np.ndarray:
+        """|x|: the paper's fitness |x| - |y| in a world with no y."""
+        return np.abs(self.x)
+
+    def best(self) -> dict:
+        """The cell that went farthest: its force, frequency, x and distance."""
+        i, j = np.unravel_index(np.nanargmax(self.distance), self.x.shape)
+        return {"force": float(self.forces[j]), "frequency": float(self.frequencies[i]),
+                "x": float(self.x[i, j]), "distance": float(self.distance[i, j])}
+
+    def to_dict(self) -> dict:
+        return {"gait": self.gait.to_dict(), "forces": self.forces.tolist(),
+                "frequencies": self.frequencies.tolist(), "x": self.x.tolist(), "steps": self.steps,
+                "command": self.command, "seconds": self.seconds}
+
+    @classmethod
+    def from_dict(cls, data: dict) -> "Sweep":
+        return cls(gait=Gait.from_dict(data["gait"]), forces=np.array(data["forces"], dtype=float),
+                   frequencies=np.array(data["frequencies"], dtype=float),
+                   x=np.array(data["x"], dtype=float), steps=int(data["steps"]),
+                   command=data.get("command"), seconds=data.get("seconds"))
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(self.to_dict(), indent=1) + "\n")
+        return path
+
+
+def load_sweep(name_or_path) -> Sweep:
+    """A saved sweep: a file path, or the name of one shipped in ``data/results`` (e.g. ``"nb02_sweep_trot"``)."""
+    text = saved_json_text(name_or_path, "results")
+    if text is None:
+        path = Path(name_or_path)
+        raise GaitError(f"no saved sweep {name_or_path!r} (looked for {path} and data/results/{path.stem}.json)")
+    return Sweep.from_dict(json.loads(text))
+
+
+def _grid(values, label: str) -> np.ndarray:
+    arr = np.asarray(values, dtype=float).reshape(-1)
+    if arr.size == 0 or not np.isfinite(arr).all():
+        raise GaitError(f"{label} must be a non-empty list of finite numbers")
+    return arr
+
+
+def _run_cell(args):
+    world, gait, force, frequency, steps = args
+    return float(world.final_position(gait.with_gene("force", force).with_gene("frequency", frequency),
+                                      steps=steps)[0])
+
+
+def sweep_force_frequency(gait, forces, frequencies, world=None, steps: int = EPISODE_STEPS,
+                          workers: int = 1, progress=None) -> Sweep:
+    """Run ``gait`` on every (frequency, force) pair; returns a ``Sweep``.
+
+    ``world``: anything with ``final_position(gait, steps)`` (a ``World2D()`` by
+    default). ``workers`` > 1 spreads the rows over that many processes (same
+    numbers: each run is deterministic). ``progress``: a stream to print one line per row to.
+    """
+    gait = as_gait(gait)
+    forces, frequencies = _grid(forces, "forces"), _grid(frequencies, "frequencies")
+    if (forces < 0).any():
+        raise GaitError("forces must be >= 0 N*m")
+    world = World2D() if world is None else world
+    started = time.perf_counter()
+    cells = [(world, gait, f, w, steps) for w in frequencies for f in forces]
+    if workers > 1:
+        from multiprocessing import get_context
+        with get_context("spawn").Pool(workers) as pool:
+            values = pool.map(_run_cell, cells, chunksize=len(forces))
+    else:
+        values = []
+        for i, frequency in enumerate(frequencies):
+            values += [_run_cell(c) for c in cells[i * len(forces):(i + 1) * len(forces)]]
+            if progress is not None:
+                print(f"frequency {frequency:.4f} rad/step done ({i + 1}/{len(frequencies)})", file=progress)
+    x = np.array(values).reshape(len(frequencies), len(forces))
+    return Sweep(gait, forces, frequencies, x, steps=steps, seconds=time.perf_counter() - started)
+
+
+def plot_sweep(sweep: Sweep, ax=None, mark_gait: bool = True, vmax: float | None = None):
+    """Heat map of the distance |x| over force (x axis) and frequency (y axis); returns the axes.
+
+    With ``mark_gait`` a white cross marks the gait's own force and frequency.
+    """
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6.5, 4.5))
+    image = ax.pcolormesh(sweep.forces, sweep.frequencies, sweep.distance, shading="nearest", cmap="viridis",
+                          vmin=0, vmax=vmax)
+    ax.figure.colorbar(image, ax=ax, label="distance |x| after the run (m)")
+    if mark_gait:
+        ax.plot(sweep.gait.force, sweep.gait.frequency, "wx", markersize=10, markeredgewidth=2,
+                label=f"{sweep.gait.name or 'gait'} as published")
+        ax.legend(loc="upper right", fontsize="small")
+    ax.set_xlabel("force: motor torque limit (N·m)")
+    ax.set_ylabel("frequency (rad/step)")
+    seconds = sweep.steps / 240
+    ax.set_title(f"{sweep.gait.name or 'gait'} in 2D: distance after {sweep.steps} steps ({seconds:.1f} s), "
+                 f"{sweep.x.size} runs", fontsize="medium")
+    return ax
+
+
+def _linspace(text_values, label):
+    low, high, n = text_values
+    try:
+        return np.linspace(float(low), float(high), int(n))
+    except ValueError:
+        raise GaitError(f"--{label} takes LOW HIGH N (two numbers and a count), got {text_values}") from None
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m quadlib.course.experiments.sweep2d", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--gait", default="trot", help="a paper gait's name or a gait JSON file")
+    parser.add_argument("--forces", nargs=3, default=["0.25", "5", "20"], metavar=("LOW", "HIGH", "N"))
+    parser.add_argument("--frequencies", nargs=3, default=["0.02", "0.4", "20"], metavar=("LOW", "HIGH", "N"))
+    parser.add_argument("--steps", type=int, default=EPISODE_STEPS)
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args(argv)
+    try:
+        result = sweep_force_frequency(resolve_gait(args.gait), _linspace(args.forces, "forces"),
+                                       _linspace(args.frequencies, "frequencies"), steps=args.steps,
+                                       workers=args.workers, progress=sys.stdout)
+    except GaitError as exc:
+        print(f"quadlib.course.experiments.sweep2d: error: {exc}", file=sys.stderr)
+        return 2
+    argv_text = " ".join(shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv))
+    result.command = f"python -m quadlib.course.experiments.sweep2d {argv_text}"
+    result.save(args.out)
+    best = result.best()
+    print(f"wrote {args.out} in {result.seconds:.1f} s; farthest: {best['distance']:.2f} m at "
+          f"force {best['force']:.3g} N*m, frequency {best['frequency']:.3g} rad/step")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,11 @@
+"""The worlds a gait walks in, and everything about running an episode.
+
+- ``episode``: the episode's constants, once (2500 steps, 200 settle steps, 1/240 s, gravity).
+- ``world3d``: the paper's quadruped in PyBullet (exact: the original's final positions, bit for bit).
+- ``world2d`` (with ``walker2d`` and its pymunk internals): the same body seen from the side.
+- ``spec``: ``WorldSpec``, a picklable name of a world, and this process's world cache.
+- ``toy``: instant pure-Python worlds for tests.
+- ``camera``: TinyRenderer frames of the 3D world.
+
+Every world has ``final_position(gait, steps) -> (x, y, z)`` and ``rollout(gait, ...) -> Rollout``.
+"""

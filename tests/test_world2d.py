@@ -217,15 +217,16 @@ def test_a_nose_up_pitch_becomes_a_negative_rotation_about_y():
     assert q == pytest.approx([0.0, math.sin(-0.15), 0.0, math.cos(-0.15)])
 
 
-def test_torques_are_signed_and_within_the_gaits_force():
+def test_torques_are_magnitudes_within_the_gaits_force():
     world = World2D(physics=Physics2D(gravity=0.0))
     rollout = world.rollout(still_gait(force=0.5, **{"LH-prox": 20}), steps=240, sample_every=1)
-    assert rollout.extras["torques_signed"]
-    assert np.abs(rollout.joint_torques).max() <= 0.5 * (1 + 1e-9)
+    assert not rollout.extras["torques_signed"]
+    assert rollout.joint_torques.min() >= 0.0
+    assert rollout.joint_torques.max() <= 0.5 * (1 + 1e-9)
     assert rollout.joint_torques[1, 0] == pytest.approx(0.5)  # saturated, pushing towards +20 deg
 
 
-def test_signed_torques_have_the_magnitude_pymunk_reports(world):
+def test_torques_are_the_impulse_pymunk_reports_over_the_time_step(world):
     from quadlib.worlds.walker2d import TorqueReader
 
     walker = world.settled()
@@ -233,7 +234,7 @@ def test_signed_torques_have_the_magnitude_pymunk_reports(world):
     walker.set_targets(np.radians([20, -10, 5, 0, -20, 10, 0, 5]))
     walker.space.step(walker.dt)
     expected = [servo.impulse / walker.dt for servo in walker.servos]
-    assert np.abs(TorqueReader(walker)()) == pytest.approx(expected, rel=1e-12)
+    assert TorqueReader(walker)().tolist() == expected
 
 
 def test_a_body_that_ends_upside_down_is_flagged_as_fallen(world):

@@ -23,6 +23,7 @@ import numpy as np
 from quadlib.errors import WorldError
 from quadlib.fitness import FITNESSES, score
 from quadlib.gait import Gait
+from quadlib.worlds.episode import EPISODE_STEPS
 
 WORLDS = {
     "3d": "quadlib.worlds.world3d:World3D",
@@ -30,7 +31,7 @@ WORLDS = {
     "sphere": "quadlib.worlds.toy:SphereWorld",
     "crash": "quadlib.worlds.toy:CrashWorld",
 }
-DEFAULT_STEPS = 2500  # the paper's headless evaluation, settle included
+DEFAULT_STEPS = EPISODE_STEPS  # the paper's headless evaluation, settle included
 _CACHE_SIZE = 2  # worlds kept per process (a 3D world is a pybullet client)
 
 

@@ -65,12 +65,13 @@ from dataclasses import dataclass
 
 import numpy as np
 import pymunk
-from pymunk._chipmunk_cffi import lib as _cp
 
 from quadlib.gait import JOINT_NAMES, LEGS, GaitError
 from quadlib.body.morphology import Morphology
+from quadlib.worlds._pymunk import StateReader
+from quadlib.worlds.episode import PLANE_FRICTION
 
-GROUND_FRICTION = 0.5  # pybullet's default for the plane (the paper never set it)
+GROUND_FRICTION = PLANE_FRICTION  # pybullet's default for the plane (the paper never set it)
 GROUND_THICKNESS = 0.05  # m: the ground is a static capsule this thick, its top at y = 0
 GROUND_HALF_LENGTH = 1000.0  # m either side of the origin
 SPAWN_HEIGHT = 0.5  # m, torso centre (the 3D world's spawn z)
@@ -192,7 +193,7 @@ class Walker2D:
         self.servos, self.pivots, self.feet = tuple(servos), tuple(pivots), tuple(feet)
         self.torso_shape, self.ground, self.dt = torso_shape, ground, dt
         self.parents = tuple(self.bodies[row] for row in PARENT_ROWS)
-        self._handles = [body._body for body in self.bodies]
+        self._read_state = StateReader(self.bodies)
 
     # -- control ---------------------------------------------------------------------
     def hold(self, torque: float = math.inf):
@@ -217,14 +218,10 @@ class Walker2D:
     def state(self) -> np.ndarray:
         """(9, 4): x, y (up), angle, angular velocity of every body, ``BODY_NAMES`` order.
 
-        Read through Chipmunk's getters directly: a third of the cost of pymunk's properties.
+        Read through Chipmunk's getters directly (``quadlib.worlds._pymunk``): a third of the cost
+        of pymunk's properties.
         """
-        get_p, get_a, get_w = _cp.cpBodyGetPosition, _cp.cpBodyGetAngle, _cp.cpBodyGetAngularVelocity
-        rows = []
-        for body in self._handles:
-            v = get_p(body)
-            rows.append((v.x, v.y, get_a(body), get_w(body)))
-        return np.array(rows)
+        return self._read_state()
 
     def poses(self) -> np.ndarray:
         """(9, 3): x, y (up), angle of every body's origin, ``BODY_NAMES`` order."""
@@ -311,69 +308,21 @@ def _finish_shape(shape, morphology: Morphology, group):
     shape.filter = group
 
 
-# -- signed servo torques ---------------------------------------------------------------
-# pymunk's ``Constraint.impulse`` is the magnitude of the last step's impulse: the
-# sign is lost. The signed value (Chipmunk's accumulated impulse ``jAcc``) sits in
-# the C struct of the gear joint, five doubles after its ``phase``. We find that
-# slot once per process on a probe joint and check it against ``impulse`` (value
-# and direction); if the layout ever differs, torques fall back to magnitudes.
-_PROBE_PHASE = 0.123456789
-_JACC_SLOT: list = []  # [] not searched yet; [None] not found; [k] the slot
-
-
-def _find_jacc_slot():
-    from pymunk._chipmunk_cffi import ffi
-
-    space = pymunk.Space()
-    body = pymunk.Body(1.0, 1.0)
-    servo = pymunk.GearJoint(space.static_body, body, _PROBE_PHASE, 1.0)
-    servo.max_force = 0.5
-    space.add(body, servo)
-    words = ffi.cast("double *", servo._constraint)
-    # the struct holds pointers, then maxForce, errorBias, maxBias, ..., then phase, ratio, ratio_inv
-    slot = next((k for k in range(4, 16) if words[k] == _PROBE_PHASE and words[k + 1] == 1.0
-                 and words[k + 2] == 1.0), None)
-    if slot is None:
-        return None
-    space.step(1.0 / 240)
-    forward = words[slot + 5]
-    servo.phase = -_PROBE_PHASE
-    body.angle, body.angular_velocity = 0.0, 0.0
-    space.step(1.0 / 240)
-    backward = words[slot + 5]
-    if forward > 0 and backward == -servo.impulse and servo.impulse > 0:
-        return slot + 5
-    return None
-
-
-def jacc_slot():
-    """Where a GearJoint's signed impulse sits (index of doubles), or None."""
-    if not _JACC_SLOT:
-        try:
-            _JACC_SLOT.append(_find_jacc_slot())
-        except Exception:  # any surprise: use magnitudes
-            _JACC_SLOT.append(None)
-    return _JACC_SLOT[0]
-
-
+# -- servo torques ---------------------------------------------------------------------
 class TorqueReader:
-    """Reads the 8 servo torques of a walker (N*m, pybullet's sign, paper joint order).
+    """Reads the magnitudes of the 8 servo torques of a walker (N*m, paper joint order).
 
-    ``signed`` is False when only magnitudes can be read (see ``jacc_slot``).
+    pymunk's public ``Constraint.impulse`` is the magnitude of the last step's
+    impulse, so a torque is ``impulse / dt`` and its sign is not known
+    (``signed`` False). The torques' one consumer, the power in
+    ``quadlib.analysis.locomotion``, takes ``abs(torque * velocity)``.
     """
 
+    signed = False
+
     def __init__(self, walker: Walker2D):
-        slot = jacc_slot()
-        self.signed = slot is not None
         self._servos = walker.servos
         self._inv_dt = 1.0 / walker.dt
-        if self.signed:
-            from pymunk._chipmunk_cffi import ffi
-            self._words = [ffi.cast("double *", s._constraint) for s in walker.servos]
-            self._slot = slot
 
     def __call__(self) -> np.ndarray:
-        if self.signed:
-            # torque on the child is +jAcc/dt counter-clockwise: -jAcc/dt in pybullet's sign
-            return np.array([-w[self._slot] for w in self._words]) * self._inv_dt
         return np.array([s.impulse for s in self._servos]) * self._inv_dt

@@ -33,14 +33,15 @@ Speed
     The step loop is the cost of a run: targets are computed for all steps at
     once with numpy, and each step makes 8 ``cpGearJointSetPhase`` calls and one
     ``cpSpaceStep`` call straight through pymunk's cffi handle (pymunk's
-    ``Space.step`` wrapper adds about 1 us of Python per step). The rollout and
+    ``Space.step`` wrapper adds about 1 us of Python per step; pymunk's private
+    API lives in ``quadlib.worlds._pymunk``, with a public fallback, same bits). The rollout and
     the fast path run the same loop, so they give the same bits
     (``benchmarks/bench_world2d.py`` measures it).
 
 Recorded (``rollout``)
     A ``quadlib.rollout.Rollout`` like the 3D one: positions mapped to 3D axes
     (x forward, y = 0, z up), the torso's pitch as a quaternion about y, joint
-    angles / velocities / torques in pybullet's sign, feet on the ground, and in
+    angles / velocities in pybullet's sign, torque magnitudes, feet on the ground, and in
     ``extras``: ``segment_poses`` (n, 9, 3) x, y (up), angle of each body
     (``BODY_NAMES`` order: torso, then the segments in paper joint order),
     ``geometry`` (each body's outline, for ``quadlib.viz.draw2d``), ``torso_contact``,
@@ -58,18 +59,15 @@ from dataclasses import asdict, dataclass, fields
 from typing import Mapping
 
 import numpy as np
-from pymunk._chipmunk_cffi import lib as _cp
 
 from quadlib.gait import Gait, GaitError, as_gait
 from quadlib.body.morphology import PAPER_BODY, Morphology
 from quadlib.rollout import Rollout
+from quadlib.worlds._pymunk import Loop
+from quadlib.worlds.episode import EPISODE_STEPS, GRAVITY, SETTLE_STEPS, TIME_STEP
 from quadlib.worlds.walker2d import (BODY_NAMES, GROUND_FRICTION, POSITION_GAIN, SPAWN_HEIGHT, TorqueReader, Walker2D,
                        body_geometry, build_walker, servo_error_bias)
 
-GRAVITY = -10.0  # m/s^2, the paper's code (as the 3D world)
-TIME_STEP = 1.0 / 240.0  # s, pybullet's default step (as the 3D world)
-SETTLE_STEPS = 200  # steps with the joints held before the first command
-EPISODE_STEPS = 2500  # steps in all, settle included
 PYMUNK_COLLISION_BIAS = (1.0 - 0.1) ** 60  # pymunk's default: 10% of an overlap fixed per 1/60 s
 
 
@@ -199,7 +197,7 @@ class World2D:
     def settled(self) -> Walker2D:
         """A fresh walker after the settle phase: what every run starts from."""
         walker = self.build()
-        _Loop(walker).idle(self.settle_steps)
+        _loop(walker).idle(self.settle_steps)
         return walker
 
     def _phases(self, gait: Gait, steps) -> list:
@@ -215,7 +213,7 @@ class World2D:
         phases = self._phases(gait, steps)
         walker = self.settled()
         walker.track(gait.force, self.physics.position_gain)
-        _Loop(walker).drive(phases)
+        _loop(walker).drive(phases)
         x, y = walker.torso.position
         return np.array([x, 0.0, y])
 
@@ -232,7 +230,7 @@ class World2D:
         phases = self._phases(gait, steps)
         walker = self.settled()
         walker.track(gait.force, self.physics.position_gain)
-        loop, recorder = _Loop(walker), _Recorder(walker)
+        loop, recorder = _loop(walker), _Recorder(walker)
         recorder.sample(self.settle_steps)
         for start in range(0, len(phases), sample_every):
             chunk = phases[start:start + sample_every]
@@ -241,32 +239,9 @@ class World2D:
         return recorder.finish(self, gait, int(steps), sample_every)
 
 
-class _Loop:
-    """The hot loop: 8 phase setters and one space step per simulation step, via cffi."""
-
-    def __init__(self, walker: Walker2D):
-        self.space = walker.space._space
-        self.servos = [servo._constraint for servo in walker.servos]
-        self.dt = walker.dt
-
-    def idle(self, steps: int):
-        step, space, dt = _cp.cpSpaceStep, self.space, self.dt
-        for _ in range(steps):
-            step(space, dt)
-
-    def drive(self, phases):
-        step, space, dt, set_phase = _cp.cpSpaceStep, self.space, self.dt, _cp.cpGearJointSetPhase
-        s0, s1, s2, s3, s4, s5, s6, s7 = self.servos
-        for p0, p1, p2, p3, p4, p5, p6, p7 in phases:
-            set_phase(s0, p0)
-            set_phase(s1, p1)
-            set_phase(s2, p2)
-            set_phase(s3, p3)
-            set_phase(s4, p4)
-            set_phase(s5, p5)
-            set_phase(s6, p6)
-            set_phase(s7, p7)
-            step(space, dt)
+def _loop(walker: Walker2D) -> Loop:
+    """The hot loop of a walker: 8 phase setters and one space step per simulation step."""
+    return Loop(walker.space, walker.servos, walker.dt)
 
 
 class _Recorder:

@@ -45,15 +45,12 @@ import numpy as np
 
 from quadlib.worlds._pybullet import p
 from quadlib.worlds._silence import silenced
+from quadlib.worlds.episode import EPISODE_STEPS, GRAVITY, SETTLE_STEPS, TIME_STEP
 from quadlib.gait import Gait, GaitError, N_JOINTS, as_gait
 from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, Morphology, URDF_LEG_ORDER
 from quadlib.rollout import Rollout
 
-GRAVITY = -10.0  # m/s^2, the paper's code
-TIME_STEP = 1.0 / 240.0  # s, pybullet's default (the paper never sets it)
 SPAWN_POSITION = (0.0, 0.0, 0.5)  # m
-SETTLE_STEPS = 200  # steps before the first command
-EPISODE_STEPS = 2500  # steps in all, settle included
 
 _URDF_JOINTS = list(range(N_JOINTS))
 _URDF_COLUMNS = list(PAPER_INDEX_OF_URDF_JOINT)  # targets_urdf = targets_paper[:, _URDF_COLUMNS]

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from quadlib.course.experiments.beyond import tasks
+from quadlib.evolution import make_evaluator
+from quadlib.worlds import cache
 from quadlib.course.experiments.beyond.coevolve import (BODY_GENE_NAMES, COEVOLUTION_GENE_NAMES, CoevolutionTask, coevolution_bounds,
                                      decode, decode_body, encode, encode_body)
 from quadlib.evolution import GAConfig, GeneticAlgorithm
@@ -67,7 +68,7 @@ def test_task_scores_a_genome_as_its_gait_on_its_body():
 
 
 def test_a_cached_world_gives_the_same_bits_as_a_fresh_one():
-    tasks.clear_worlds()
+    cache.clear_worlds()
     task = CoevolutionTask(steps=STEPS)
     first, built_first = task(encode("pacing", CONVENTIONAL_BODY))
     task(encode("trot", CONVENTIONAL_BODY))
@@ -77,17 +78,17 @@ def test_a_cached_world_gives_the_same_bits_as_a_fresh_one():
 
 
 def test_the_cache_closes_the_least_recently_used_world_beyond_its_size():
-    tasks.clear_worlds()
+    cache.clear_worlds()
     task = CoevolutionTask(steps=STEPS, max_worlds=1)
     built = [task(encode("boogie", body))[1] for body in (PAPER_BODY, CONVENTIONAL_BODY, PAPER_BODY)]
     assert built == [1, 1, 1]
-    assert len(tasks._WORLDS) == 1
+    assert cache.cached_count() == 1
 
 
 def test_the_engine_ga_evolves_31_gene_genomes_inside_their_bounds():
     bounds = coevolution_bounds()
     ga = GeneticAlgorithm(GAConfig(population=4, elites=1, pairs=1, bounds=bounds), seed=3)
-    with tasks.TaskEvaluator(CoevolutionTask(steps=300)) as evaluator:
+    with make_evaluator(CoevolutionTask(steps=300)) as evaluator:
         for _ in range(2):
             genomes = ga.ask()
             assert genomes.shape[1] == 31 and all(bounds.contains(g) for g in genomes)

@@ -6,7 +6,6 @@ import pytest
 from quadlib.course.experiments.beyond.robust import (NOMINAL, PERTURBATION_RANGES, Perturbation, RobustTask, draw_perturbations,
                                    final_positions)
 from quadlib.gait import load_gait
-from quadlib.body.morphology import PAPER_BODY
 from quadlib.worlds.world3d import World3D
 
 STEPS = 400
@@ -23,12 +22,13 @@ def test_other_seeds_draw_other_perturbations():
 def test_every_perturbation_lies_in_its_range():
     for pert in draw_perturbations(np.random.default_rng(0), 50):
         for name, (low, high) in PERTURBATION_RANGES.items():
-            assert low <= getattr(pert, name) <= high
+            value = pert.ground_friction if name == "ground_friction" else pert.factor(name)
+            assert low <= value <= high
 
 
 def test_a_range_can_be_narrowed_and_the_rest_stay_nominal():
     (pert,) = draw_perturbations(np.random.default_rng(0), 1, ranges={"ground_friction": (0.3, 0.3)})
-    assert pert == Perturbation(ground_friction=0.3)
+    assert pert == Perturbation({"torso_mass": 1.0, "prox_mass": 1.0, "dist_mass": 1.0}, ground_friction=0.3)
 
 
 def test_an_unknown_range_is_named():
@@ -37,8 +37,22 @@ def test_an_unknown_range_is_named():
 
 
 def test_a_perturbation_scales_the_paper_masses():
-    body = Perturbation(torso_mass_scale=2.0, dist_mass_scale=0.5).morphology()
+    body = Perturbation({"torso_mass": 2.0, "dist_mass": 0.5}).morphology()
     assert (body.torso_mass, body.prox_mass, body.dist_mass) == (0.6, 0.2, 0.1)
+
+
+def test_the_saved_robust_results_train_perturbations_still_load():
+    from quadlib.course.experiments.beyond.results import load_result
+
+    saved = load_result("robust")["settings"]["train_perturbations"]
+    perts = [Perturbation.from_dict(d) for d in saved]
+    assert len(perts) == len(saved) and all(0.25 <= p.ground_friction <= 0.75 for p in perts)
+    assert [Perturbation.from_dict(p.to_dict()) for p in perts] == perts
+
+
+def test_an_old_style_perturbation_means_the_same_world():
+    old = {"ground_friction": 0.4, "torso_mass_scale": 1.1, "prox_mass_scale": 0.9, "dist_mass_scale": 1.0}
+    assert Perturbation.from_dict(old) == Perturbation({"torso_mass": 1.1, "prox_mass": 0.9, "dist_mass": 1.0}, 0.4)
 
 
 def test_the_nominal_perturbation_is_the_paper_world():
@@ -65,7 +79,6 @@ def test_friction_changes_where_a_gait_ends():
     low, high = final_positions("trot", [Perturbation(ground_friction=0.25), Perturbation(ground_friction=0.75)],
                                 STEPS)
     assert not np.allclose(low, high)
-    assert PAPER_BODY.torso_mass == 0.3  # the perturbation made copies, not changes
 
 
 def test_the_held_out_report_scores_each_gait_in_every_world_and_in_the_paper_world():

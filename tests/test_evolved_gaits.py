@@ -6,6 +6,7 @@ from quadlib.evolution import EvolutionResult, WorldSpec
 from quadlib.course.experiments.evolved_gaits import (across_worlds, best_at, describe, first_generation_beating, format_rows,
                                    format_worlds, paper_gait_fitness)
 from quadlib.gait import load_gait
+from quadlib.worlds.world2d import World2D
 from quadlib.worlds.world3d import World3D
 
 
@@ -33,10 +34,10 @@ def test_best_at_refuses_a_generation_the_run_does_not_have():
 
 
 def test_paper_gait_fitness_scores_with_the_specs_fitness():
-    spec = WorldSpec("2d", steps=600, fitness="x_minus_abs_y")
-    with_abs = WorldSpec("2d", steps=600, fitness="abs_x_minus_abs_y")
-    forward, either = paper_gait_fitness(spec), paper_gait_fitness(with_abs)
-    assert abs(forward) == pytest.approx(either)
+    x = World2D().final_position(load_gait("trot"), steps=600)[0]
+    assert x < 0  # the Trot walks backwards: its two fitnesses differ
+    assert paper_gait_fitness(WorldSpec("2d", steps=600, fitness="x_minus_abs_y")) == x
+    assert paper_gait_fitness(WorldSpec("2d", steps=600, fitness="abs_x_minus_abs_y")) == -x
 
 
 @pytest.fixture(scope="module")

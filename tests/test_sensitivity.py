@@ -5,8 +5,10 @@ import pytest
 
 from quadlib.gait import GaitError
 from quadlib.body.morphology import PAPER_BODY
-from quadlib.course.experiments.sensitivity import (DEFAULT_GROUND_FRICTION, PERTURBATIONS, Perturbation, draw_perturbation,
-                                 load_results, run_gait, summarise, sweep)
+from quadlib.course.experiments.sensitivity import (PERTURBATIONS, draw_factors, draw_perturbation, load_results,
+                                                   run_gait, run_perturbed, summarise, sweep)
+from quadlib.worlds.episode import PLANE_FRICTION
+from quadlib.worlds.perturbation import Perturbation
 from quadlib.worlds.world3d import World3D
 
 
@@ -16,16 +18,16 @@ def test_a_perturbation_changes_only_its_own_fields_and_within_its_scale():
     for name in ("torso_mass", "prox_mass", "dist_mass"):
         assert getattr(body, name) / getattr(PAPER_BODY, name) == pytest.approx(1, abs=0.01)
         assert getattr(body, name) != getattr(PAPER_BODY, name)
-    assert body.prox_length == PAPER_BODY.prox_length and physics.ground_friction is None
+    assert body.prox_length == PAPER_BODY.prox_length and physics.ground_friction == PLANE_FRICTION
 
 
 def test_a_friction_perturbation_scales_pybullets_default_ground_friction():
-    _, physics = Perturbation("friction", 0.1, {"ground_friction": 1.1}).apply()
-    assert physics.ground_friction == pytest.approx(1.1 * DEFAULT_GROUND_FRICTION)
+    _, physics = Perturbation.from_factors({"ground_friction": 1.1}).apply()
+    assert physics.ground_friction == 1.1 * PLANE_FRICTION
 
 
 def test_the_default_friction_set_explicitly_gives_the_same_bits_as_leaving_it_unset():
-    body, physics = Perturbation("friction", 0.0, {"ground_friction": 1.0}).apply()
+    body, physics = Perturbation.from_factors({"ground_friction": 1.0}).apply()
     with World3D() as world:
         unset = world.final_position("trot", steps=800)
     with World3D(body, physics=physics) as world:
@@ -36,7 +38,13 @@ def test_the_default_friction_set_explicitly_gives_the_same_bits_as_leaving_it_u
 def test_the_same_seed_draws_the_same_perturbation():
     a = draw_perturbation("geometry", 0.05, np.random.default_rng(7))
     b = draw_perturbation("geometry", 0.05, np.random.default_rng(7))
-    assert a == b and set(a.factors) == set(PERTURBATIONS["geometry"])
+    assert a == b and set(dict(a.factors)) == set(PERTURBATIONS["geometry"])
+
+
+def test_a_perturbed_run_records_its_kind_scale_and_factors():
+    factors = draw_factors("friction", 0.01, np.random.default_rng(1))
+    record = run_perturbed("boogie", "friction", 0.01, factors, classify=False)
+    assert (record["kind"], record["scale"], record["factors"]) == ("friction", 0.01, factors)
 
 
 def test_an_unknown_kind_and_a_bad_scale_are_named():

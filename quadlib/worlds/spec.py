@@ -2,8 +2,7 @@
 
 The engine never imports a world itself. A spec names one (``"3d"``, ``"2d"``,
 a toy world below, or any ``"module:Class"``), and ``fitness_of(spec, genome)``
-builds that world once per process (a small cache keyed by the spec, one per
-thread), runs ``world.final_position(gait, steps=...)`` and scores the final
+builds that world once per thread (``quadlib.worlds.cache``, keyed by the spec), runs ``world.final_position(gait, steps=...)`` and scores the final
 (x, y) with a fitness of ``quadlib.fitness``. Pool and Dask workers call the
 same function, so each keeps its world alive across generations.
 
@@ -15,7 +14,6 @@ from __future__ import annotations
 
 import importlib
 import os
-import threading
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -23,6 +21,7 @@ import numpy as np
 from quadlib.errors import WorldError
 from quadlib.fitness import FITNESSES, score
 from quadlib.gait import Gait
+from quadlib.worlds.cache import cached, cached_world
 from quadlib.worlds.episode import EPISODE_STEPS
 
 WORLDS = {
@@ -32,7 +31,6 @@ WORLDS = {
     "crash": "quadlib.worlds.toy:CrashWorld",
 }
 DEFAULT_STEPS = EPISODE_STEPS  # the paper's headless evaluation, settle included
-_CACHE_SIZE = 2  # worlds kept per process (a 3D world is a pybullet client)
 
 
 @dataclass(frozen=True)
@@ -101,32 +99,16 @@ class WorldSpec:
         return cls(**data)
 
 
-# -- one world per process (per thread: a world must not run two gaits at once) ------------------
-_LOCAL = threading.local()
-
-
-def cached_world(spec: WorldSpec):
-    """This process's (thread's) world for ``spec``: built on first use, then kept (a few specs at most)."""
-    cache = _LOCAL.__dict__.setdefault("worlds", {})
-    world = cache.get(spec)
-    if world is None:
-        while len(cache) >= _CACHE_SIZE:
-            old = cache.pop(next(iter(cache)))
-            getattr(old, "close", lambda: None)()
-        world = cache[spec] = spec.build()
-    return world
+def evaluate_genome(spec: WorldSpec, genome) -> tuple[float, bool]:
+    """Fitness of one genome in this thread's world for ``spec``, and whether that world was built for it."""
+    gait = Gait(np.asarray(genome, dtype=float))
+    world, built = cached(spec, spec.build)
+    return spec.score(world.final_position(gait, steps=spec.steps)), built
 
 
 def fitness_of(spec: WorldSpec, genome) -> float:
-    """Fitness of one genome in this process's world for ``spec``. NaN for a non-finite outcome."""
-    gait = Gait(np.asarray(genome, dtype=float))
-    position = cached_world(spec).final_position(gait, steps=spec.steps)
-    return spec.score(position)
-
-
-def fitness_of_many(spec: WorldSpec, genomes) -> list[float]:
-    """``fitness_of`` for a batch (one task per chunk of genomes)."""
-    return [fitness_of(spec, g) for g in genomes]
+    """Fitness of one genome in this thread's world for ``spec``. NaN for a non-finite outcome."""
+    return evaluate_genome(spec, genome)[0]
 
 
 def warm_up(spec: WorldSpec) -> int:

@@ -18,6 +18,7 @@ import math
 from quadlib.analysis import classify_rollout, locomotion
 from quadlib.fitness import FITNESSES
 from quadlib.gait import Gait, as_gait, load_gait
+from quadlib.worlds.episode import EPISODE_STEPS
 
 
 def first_generation_beating(history, threshold: float) -> int | None:
@@ -92,7 +93,7 @@ def format_rows(rows, label: str = "gait") -> str:
     return "\n".join(lines)
 
 
-def across_worlds(gaits: dict, steps: int = 2500) -> list[dict]:
+def across_worlds(gaits: dict, steps: int = EPISODE_STEPS) -> list[dict]:
     """Each gait (name -> ``Gait`` or genome) run in the 2D and the 3D world: final positions and |x| - |y|.
 
     The 26 genes mean the same in both worlds (the 2D world flips the sign of its

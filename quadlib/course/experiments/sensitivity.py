@@ -5,13 +5,16 @@ uniformly from [-1, 1] for each number:
 
 - ``"mass"``: the torso, proximal and distal masses (``Morphology``);
 - ``"geometry"``: the torso's three sides and the capsules' lengths and radii;
-- ``"friction"``: the ground's lateral friction (pybullet's default 0.5;
-  ``Physics(ground_friction=0.5)`` gives the same bits as leaving it unset).
+- ``"friction"``: the ground's lateral friction (pybullet's default 0.5,
+  ``quadlib.worlds.episode.PLANE_FRICTION``).
+
+The factors make a ``quadlib.worlds.perturbation.Perturbation`` (``from_factors``).
 
 Each perturbed run builds its own world and records the final position, the net
 distance, the paper's fitness |x| - |y| and the name the gait classifier gives.
 Random draws come from ``numpy.random.default_rng([seed, gait, kind, scale])``:
-the same seed gives the same runs, in any order, serial or parallel.
+the same seed gives the same runs, in any order, serial or parallel (the runs
+go through ``quadlib.evolution.evaluators``, so a process pool or Dask works too).
 
 The committed sweep was made with (1080 perturbed runs, 7.5 minutes on one core of a busy machine)::
 
@@ -25,18 +28,16 @@ import json
 import math
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
+from quadlib.evolution.evaluators import make_evaluator
 from quadlib.gait import PAPER_GAITS, GaitError, as_gait
 from quadlib.body.morphology import PAPER_BODY, Morphology
+from quadlib.worlds.perturbation import Perturbation
 from quadlib.worlds.world3d import PAPER_PHYSICS, Physics, World3D
-
-DEFAULT_GROUND_FRICTION = 0.5  # pybullet's default lateral friction of the plane
 PERTURBATIONS = {
     "mass": ("torso_mass", "prox_mass", "dist_mass"),
     "geometry": ("torso_length", "torso_width", "torso_height", "prox_length", "prox_radius", "dist_length",
@@ -46,35 +47,23 @@ PERTURBATIONS = {
 KINDS = tuple(PERTURBATIONS)
 SWEEP_SCALES = (0.001, 0.01, 0.05)  # relative: 0.1 %, 1 %, 5 %
 RESULTS_FILE = "paper_sensitivity.json"
+PROGRESS_EVERY = 50  # runs between progress lines (and between batches sent to the workers)
 
 
-@dataclass(frozen=True)
-class Perturbation:
-    """Multiplicative factors for some fields of the body (or the ground's friction)."""
-
-    kind: str
-    scale: float
-    factors: dict = field(default_factory=dict)  # field -> factor
-
-    def apply(self, morphology: Morphology = PAPER_BODY, physics: Physics = PAPER_PHYSICS):
-        """The perturbed (morphology, physics)."""
-        body = {k: v for k, v in self.factors.items() if k != "ground_friction"}
-        if "ground_friction" in self.factors:
-            base = DEFAULT_GROUND_FRICTION if physics.ground_friction is None else physics.ground_friction
-            physics = Physics(time_step=physics.time_step, solver_iterations=physics.solver_iterations,
-                              ground_friction=base * self.factors["ground_friction"], gravity=physics.gravity)
-        return (morphology.scaled(**body) if body else morphology), physics
-
-
-def draw_perturbation(kind: str, scale: float, rng: np.random.Generator) -> Perturbation:
-    """A random perturbation of one kind: each field times ``1 + scale * U(-1, 1)``."""
+def draw_factors(kind: str, scale: float, rng: np.random.Generator) -> dict:
+    """Random factors for one kind's fields: each ``1 + scale * U(-1, 1)``, drawn in the kind's field order."""
     if kind not in PERTURBATIONS:
         raise GaitError(f"unknown perturbation kind {kind!r}; kinds are {list(PERTURBATIONS)}")
     if not 0 <= scale < 1:
         raise GaitError(f"a perturbation scale is a fraction in [0, 1), got {scale!r}")
     fields = PERTURBATIONS[kind]
     u = rng.uniform(-1.0, 1.0, len(fields))
-    return Perturbation(kind, float(scale), {f: float(1 + scale * v) for f, v in zip(fields, u)})
+    return {f: float(1 + scale * v) for f, v in zip(fields, u)}
+
+
+def draw_perturbation(kind: str, scale: float, rng: np.random.Generator) -> Perturbation:
+    """A random perturbation of one kind (``draw_factors`` as a ``Perturbation``)."""
+    return Perturbation.from_factors(draw_factors(kind, scale, rng))
 
 
 def _sample_every(gait) -> int:
@@ -100,10 +89,10 @@ def run_gait(gait, morphology: Morphology = PAPER_BODY, physics: Physics = PAPER
     return {"x": x, "y": y, "distance": math.hypot(x, y), "abs_x_minus_abs_y": abs(x) - abs(y), "name": name}
 
 
-def run_perturbed(gait, perturbation: Perturbation, classify: bool = True) -> dict:
-    """One run of a gait on a perturbed body or ground, with the perturbation recorded."""
-    morphology, physics = perturbation.apply()
-    record = {"kind": perturbation.kind, "scale": perturbation.scale, "factors": perturbation.factors}
+def run_perturbed(gait, kind: str, scale: float, factors: dict, classify: bool = True) -> dict:
+    """One run of a gait on a body or ground changed by ``factors`` (from ``draw_factors``), recorded with them."""
+    morphology, physics = Perturbation.from_factors(factors).apply()
+    record = {"kind": kind, "scale": float(scale), "factors": factors}
     record.update(run_gait(gait, morphology, physics, classify=classify))
     return record
 
@@ -113,8 +102,11 @@ def perturbation_sample(gait, n: int = 15, kinds=KINDS, scale: float = 0.01, see
     """``n`` perturbed runs of one gait, cycling through ``kinds`` (a small live sample)."""
     gait = as_gait(gait)
     rng = np.random.default_rng(seed)
-    return [run_perturbed(gait, draw_perturbation(kinds[i % len(kinds)], scale, rng), classify)
-            for i in range(n)]
+    runs = []
+    for i in range(n):
+        kind = kinds[i % len(kinds)]
+        runs.append(run_perturbed(gait, kind, scale, draw_factors(kind, scale, rng), classify))
+    return runs
 
 
 def magnitude_ladder(gait, field_name: str = "torso_mass", exponents=range(1, 10)) -> list[dict]:
@@ -130,9 +122,8 @@ def magnitude_ladder(gait, field_name: str = "torso_mass", exponents=range(1, 10
 # -- the sweep ------------------------------------------------------------------------------
 def _task(args):
     gait_name, kind, scale, seeds = args
-    rng = np.random.default_rng(seeds)
-    gait = as_gait(gait_name)
-    return run_perturbed(gait, draw_perturbation(kind, scale, rng)) | {"gait": gait_name}
+    factors = draw_factors(kind, scale, np.random.default_rng(seeds))
+    return run_perturbed(as_gait(gait_name), kind, scale, factors) | {"gait": gait_name}
 
 
 def _tasks(gaits, n, kinds, scales, seed):
@@ -156,15 +147,12 @@ def sweep(gaits=PAPER_GAITS, n: int = 30, kinds=KINDS, scales=SWEEP_SCALES, seed
     started = time.perf_counter()
     reference = {name: {"quadlib": run_gait(name)} for name in gaits}
     tasks = _tasks(gaits, n, kinds, scales, seed)
-    if workers > 1:
-        with ProcessPoolExecutor(workers) as pool:
-            runs = list(pool.map(_task, tasks, chunksize=8))
-    else:
-        runs = []
-        for i, task in enumerate(tasks):
-            runs.append(_task(task))
-            if progress and (i + 1) % 50 == 0:
-                progress(f"{i + 1}/{len(tasks)} runs, {time.perf_counter() - started:.0f} s")
+    runs = []
+    with make_evaluator(workers=workers) as evaluator:
+        for start in range(0, len(tasks), PROGRESS_EVERY):
+            runs += evaluator.map(_task, tasks[start:start + PROGRESS_EVERY], chunksize=5)
+            if progress:
+                progress(f"{len(runs)}/{len(tasks)} runs, {time.perf_counter() - started:.0f} s")
     return {"settings": {"gaits": gaits, "n": n, "kinds": kinds, "scales": scales, "seed": seed,
                          "perturbations": {k: list(PERTURBATIONS[k]) for k in kinds}},
             "reference": reference, "runs": runs, "seconds": round(time.perf_counter() - started, 1)}

@@ -25,9 +25,11 @@ from pathlib import Path
 
 import numpy as np
 
-from quadlib.gait import Gait, GaitError, as_gait, resolve_gait
+from quadlib.evolution.evaluators import make_evaluator
+from quadlib.gait import Gait, GaitError, as_gait, gene_index, resolve_gait
 from quadlib.io import saved_json_text
-from quadlib.worlds.world2d import EPISODE_STEPS, World2D
+from quadlib.worlds.episode import EPISODE_STEPS, TIME_STEP
+from quadlib.worlds.world2d import World2D
 
 
 @dataclass
@@ -91,38 +93,48 @@ def _grid(values, label: str) -> np.ndarray:
     return arr
 
 
-def _run_cell(args):
-    world, gait, force, frequency, steps = args
-    return float(world.final_position(gait.with_gene("force", force).with_gene("frequency", frequency),
-                                      steps=steps)[0])
+@dataclass(frozen=True)
+class FinalX:
+    """A sweep's task: a genome's final torso x (m, signed) in ``world`` after ``steps`` steps (picklable)."""
+
+    world: object
+    steps: int = EPISODE_STEPS
+
+    def __call__(self, genome) -> float:
+        return float(self.world.final_position(Gait(genome), steps=self.steps)[0])
+
+
+def grid_genomes(gait: Gait, forces, frequencies) -> np.ndarray:
+    """The sweep as genomes: ``gait`` with each (frequency, force) pair, frequencies outer, (n, 26)."""
+    genomes = np.tile(gait.genes, (len(frequencies) * len(forces), 1))
+    genomes[:, gene_index("force")] = np.tile(forces, len(frequencies))
+    genomes[:, gene_index("frequency")] = np.repeat(frequencies, len(forces))
+    return genomes
 
 
 def sweep_force_frequency(gait, forces, frequencies, world=None, steps: int = EPISODE_STEPS,
-                          workers: int = 1, progress=None) -> Sweep:
+                          workers: int = 1, progress=None, client=None) -> Sweep:
     """Run ``gait`` on every (frequency, force) pair; returns a ``Sweep``.
 
-    ``world``: anything with ``final_position(gait, steps)`` (a ``World2D()`` by
-    default). ``workers`` > 1 spreads the rows over that many processes (same
-    numbers: each run is deterministic). ``progress``: a stream to print one line per row to.
+    ``world``: anything picklable with ``final_position(gait, steps)`` (a
+    ``World2D()`` by default). The cells are genomes evaluated by
+    ``quadlib.evolution.make_evaluator``: ``workers`` > 1 spreads each row over
+    that many processes, a Dask ``client`` over its cluster (same numbers: each run
+    is deterministic). ``progress``: a stream to print one line per row to.
     """
     gait = as_gait(gait)
     forces, frequencies = _grid(forces, "forces"), _grid(frequencies, "frequencies")
     if (forces < 0).any():
         raise GaitError("forces must be >= 0 N*m")
-    world = World2D() if world is None else world
+    task = FinalX(World2D() if world is None else world, int(steps))
     started = time.perf_counter()
-    cells = [(world, gait, f, w, steps) for w in frequencies for f in forces]
-    if workers > 1:
-        from multiprocessing import get_context
-        with get_context("spawn").Pool(workers) as pool:
-            values = pool.map(_run_cell, cells, chunksize=len(forces))
-    else:
-        values = []
+    rows = grid_genomes(gait, forces, frequencies).reshape(len(frequencies), len(forces), -1)
+    x = np.empty((len(frequencies), len(forces)))
+    with make_evaluator(task, workers=workers, client=client) as evaluator:
         for i, frequency in enumerate(frequencies):
-            values += [_run_cell(c) for c in cells[i * len(forces):(i + 1) * len(forces)]]
+            x[i] = evaluator.evaluate(rows[i])
             if progress is not None:
                 print(f"frequency {frequency:.4f} rad/step done ({i + 1}/{len(frequencies)})", file=progress)
-    x = np.array(values).reshape(len(frequencies), len(forces))
     return Sweep(gait, forces, frequencies, x, steps=steps, seconds=time.perf_counter() - started)
 
 
@@ -144,7 +156,7 @@ def plot_sweep(sweep: Sweep, ax=None, mark_gait: bool = True, vmax: float | None
         ax.legend(loc="upper right", fontsize="small")
     ax.set_xlabel("force: motor torque limit (N·m)")
     ax.set_ylabel("frequency (rad/step)")
-    seconds = sweep.steps / 240
+    seconds = sweep.steps * TIME_STEP
     ax.set_title(f"{sweep.gait.name or 'gait'} in 2D: distance after {sweep.steps} steps ({seconds:.1f} s), "
                  f"{sweep.x.size} runs", fontsize="medium")
     return ax

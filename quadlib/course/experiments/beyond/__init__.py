@@ -7,7 +7,6 @@
 - ``fidelity``: solver iterations and time step against time and rank agreement.
 - ``stats``: ranks, Spearman's correlation, best-so-far curves and their spread.
 - ``budget``: any ask/tell optimiser for a fixed number of evaluations.
-- ``tasks``: evaluators for genomes that need their own worlds (process pools welcome).
 - ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
 - ``plots`` and ``report``: the notebook's figures and text tables.
 
@@ -22,9 +21,8 @@ from quadlib.course.experiments.beyond.fidelity import Fidelity
 from quadlib.course.experiments.beyond.results import load_result
 from quadlib.course.experiments.beyond.robust import NOMINAL, Perturbation, RobustTask, draw_perturbations
 from quadlib.course.experiments.beyond.stats import best_so_far, rankdata, spearman
-from quadlib.course.experiments.beyond.tasks import TaskEvaluator
 
 __all__ = ["BODY_GENES", "BODY_GENE_NAMES", "BudgetRun", "CMAES", "COEVOLUTION_GENE_NAMES", "CoevolutionTask",
-           "Fidelity", "NOMINAL", "Perturbation", "RandomSearch", "RobustTask", "TaskEvaluator", "best_so_far",
+           "Fidelity", "NOMINAL", "Perturbation", "RandomSearch", "RobustTask", "best_so_far",
            "coevolution_bounds", "decode", "decode_body", "draw_perturbations", "encode", "encode_body",
            "load_result", "make_optimizer", "rankdata", "run_budget", "spearman"]

@@ -26,7 +26,7 @@ number like the others and only its side of 0.5 matters.
 
 Each distinct body needs its own ``World3D`` (built, dropped and settled for 200
 steps, snapshot saved): ``CoevolutionTask`` keeps the last few per process
-(``tasks.world_for``). Children that inherit their body genes from a parent reuse
+(``quadlib.worlds.cache``). Children that inherit their body genes from a parent reuse
 its world; a new body costs one build (about 0.04 s, plus the settle) on top of
 the evaluation (about 0.1 s for 2500 steps).
 """
@@ -43,10 +43,10 @@ from quadlib.evolution import GAConfig, GeneticAlgorithm, WorldSpec, make_evalua
 from quadlib.fitness import DEFAULT_FITNESS
 from quadlib.gait import GENE_NAMES, N_GENES, Gait, GaitError, as_gait
 from quadlib.body.morphology import PAPER_BODY, Morphology
-from quadlib.worlds.world3d import EPISODE_STEPS
-from quadlib.course.experiments.beyond.budget import run_budget
 from quadlib.fitness import score
-from quadlib.course.experiments.beyond.tasks import MAX_WORLDS, TaskEvaluator, world_for
+from quadlib.worlds.cache import MAX_WORLDS, cached_world3d
+from quadlib.worlds.episode import EPISODE_STEPS
+from quadlib.course.experiments.beyond.budget import run_budget
 
 
 @dataclass(frozen=True)
@@ -127,7 +127,7 @@ def encode(gait, morphology: Morphology = PAPER_BODY) -> np.ndarray:
 class CoevolutionTask:
     """Fitness of a 31-gene genome: its gait run on its body (one cached world per body).
 
-    Returns ``(fitness, worlds_built)`` for ``tasks.TaskEvaluator``.
+    Returns ``(fitness, worlds_built)``: any evaluator of ``quadlib.evolution`` runs it.
     """
 
     steps: int = EPISODE_STEPS
@@ -136,7 +136,7 @@ class CoevolutionTask:
 
     def __call__(self, genome) -> tuple[float, int]:
         gait, body = decode(genome)
-        world, built = world_for(body, max_worlds=self.max_worlds)
+        world, built = cached_world3d(body, max_worlds=self.max_worlds)
         return score(world.final_position(gait, steps=self.steps), self.fitness), int(built)
 
 
@@ -166,7 +166,7 @@ def coevolve_experiment(seeds=(1, 2, 3), budget: int = 450, steps: int = EPISODE
     body_config = GAConfig(bounds=coevolution_bounds(frequency))
     gait_config = GAConfig.paper(frequency)
     runs = []
-    with TaskEvaluator(CoevolutionTask(steps=steps), workers=workers) as body_eval, \
+    with make_evaluator(CoevolutionTask(steps=steps), workers=workers) as body_eval, \
             make_evaluator(WorldSpec(steps=steps), workers=workers) as gait_eval:
         for seed in seeds:
             built_before = body_eval.worlds_built
@@ -183,8 +183,8 @@ def coevolve_experiment(seeds=(1, 2, 3), budget: int = 450, steps: int = EPISODE
 
 def _best_body_report(run, steps: int) -> dict:
     gait, body = decode(run.best_genome)
-    own, _ = world_for(body)
-    paper, _ = world_for(PAPER_BODY)
+    own, _ = cached_world3d(body)
+    paper, _ = cached_world3d(PAPER_BODY)
     on_own = own.final_position(gait, steps=steps)
     on_paper = paper.final_position(gait, steps=steps)
     return {"seed": run.seed, "body": describe_body(body), "final_position": on_own.tolist(),

@@ -1,12 +1,12 @@
 """Robust gaits: evolve under randomised friction and masses, test on held-out worlds.
 
-A ``Perturbation`` changes the world a gait walks in:
+A ``Perturbation`` (``quadlib.worlds.perturbation``) changes the world a gait walks in:
 
 - ``ground_friction``: the plane's lateral friction (pybullet's default for the
-  plane is 0.5, measured; Bullet multiplies it by the body's 1.0, so this is the
-  contact's friction coefficient);
-- ``torso_mass_scale``, ``prox_mass_scale``, ``dist_mass_scale``: factors on the
-  paper's masses (the same factor for all four legs' segments of a kind).
+  plane is 0.5, ``quadlib.worlds.episode.PLANE_FRICTION``; Bullet multiplies it by
+  the body's 1.0, so this is the contact's friction coefficient);
+- factors on the paper's ``torso_mass``, ``prox_mass`` and ``dist_mass`` (the same
+  factor for all four legs' segments of a kind).
 
 ``draw_perturbations(rng, k)`` draws them uniformly in ``PERTURBATION_RANGES``
 (our choice: friction 0.25 .. 0.75, masses x0.7 .. x1.3).
@@ -23,58 +23,33 @@ The held-out worlds come from another seed and are never seen in evolution.
 from __future__ import annotations
 
 import sys
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from quadlib.bounds import PAPER_FREQUENCY
+from quadlib.errors import ConfigError
 from quadlib.evolution import GAConfig, GeneticAlgorithm
-from quadlib.fitness import DEFAULT_FITNESS
+from quadlib.evolution.evaluators import make_evaluator
+from quadlib.fitness import DEFAULT_FITNESS, score
 from quadlib.gait import Gait, as_gait, load_gait
-from quadlib.body.morphology import PAPER_BODY, Morphology
-from quadlib.worlds.world3d import EPISODE_STEPS, PAPER_PHYSICS, Physics, World3D
+from quadlib.worlds.cache import cached_world3d
+from quadlib.worlds.episode import EPISODE_STEPS, PLANE_FRICTION
+from quadlib.worlds.perturbation import NOMINAL, Perturbation
+from quadlib.worlds.world3d import World3D
 from quadlib.course.experiments.beyond.budget import run_budget
-from quadlib.fitness import score
 from quadlib.course.experiments.beyond.stats import summary
-from quadlib.course.experiments.beyond.tasks import TaskEvaluator, world_for
 
-PLANE_FRICTION = 0.5  # pybullet's default lateral friction of the ground plane (measured)
-PERTURBATION_RANGES = {  # uniform ranges (our choice)
+PERTURBATION_RANGES = {  # uniform ranges (our choice): the ground's friction, then factors on the masses
     "ground_friction": (0.25, 0.75),
-    "torso_mass_scale": (0.7, 1.3),
-    "prox_mass_scale": (0.7, 1.3),
-    "dist_mass_scale": (0.7, 1.3),
+    "torso_mass": (0.7, 1.3),
+    "prox_mass": (0.7, 1.3),
+    "dist_mass": (0.7, 1.3),
 }
 TRAIN_WORLDS = 4  # K: perturbed worlds per robust evaluation
 HELD_OUT_WORLDS = 30
 HELD_OUT_SEED = 2024  # the held-out worlds' seed: the same for every gait compared
-
-
-@dataclass(frozen=True)
-class Perturbation:
-    """One perturbed world: a ground friction and three mass factors (see the module docstring)."""
-
-    ground_friction: float = PLANE_FRICTION
-    torso_mass_scale: float = 1.0
-    prox_mass_scale: float = 1.0
-    dist_mass_scale: float = 1.0
-
-    def morphology(self, base: Morphology = PAPER_BODY) -> Morphology:
-        return base.scaled(torso_mass=self.torso_mass_scale, prox_mass=self.prox_mass_scale,
-                           dist_mass=self.dist_mass_scale)
-
-    def physics(self, base: Physics = PAPER_PHYSICS) -> Physics:
-        return replace(base, ground_friction=float(self.ground_friction))
-
-    def to_dict(self) -> dict:
-        return {k: float(v) for k, v in vars(self).items()}
-
-    def __str__(self) -> str:
-        return (f"friction {self.ground_friction:.4g}, masses x{self.torso_mass_scale:.4g} torso, "
-                f"x{self.prox_mass_scale:.4g} thighs, x{self.dist_mass_scale:.4g} shins")
-
-
-NOMINAL = Perturbation()  # the paper's world (friction set explicitly to its default)
+_NOMINAL_VALUES = {"ground_friction": PLANE_FRICTION, "torso_mass": 1.0, "prox_mass": 1.0, "dist_mass": 1.0}
 
 
 def draw_perturbations(rng: np.random.Generator, k: int, ranges: dict | None = None) -> tuple[Perturbation, ...]:
@@ -82,12 +57,13 @@ def draw_perturbations(rng: np.random.Generator, k: int, ranges: dict | None = N
     ranges = PERTURBATION_RANGES if ranges is None else ranges
     unknown = sorted(set(ranges) - set(PERTURBATION_RANGES))
     if unknown:
-        raise ValueError(f"unknown perturbation field(s) {unknown}; fields are {sorted(PERTURBATION_RANGES)}")
+        raise ConfigError(f"unknown perturbation field(s) {unknown}; fields are {sorted(PERTURBATION_RANGES)}")
     names = list(PERTURBATION_RANGES)
-    low = np.array([ranges.get(n, (getattr(NOMINAL, n),) * 2)[0] for n in names])
-    high = np.array([ranges.get(n, (getattr(NOMINAL, n),) * 2)[1] for n in names])
+    low = np.array([ranges.get(n, (_NOMINAL_VALUES[n],) * 2)[0] for n in names])
+    high = np.array([ranges.get(n, (_NOMINAL_VALUES[n],) * 2)[1] for n in names])
     draws = low + rng.random((int(k), len(names))) * (high - low)
-    return tuple(Perturbation(**dict(zip(names, map(float, row)))) for row in draws)
+    return tuple(Perturbation(dict(zip(names[1:], map(float, row[1:]))), ground_friction=float(row[0]))
+                 for row in draws)
 
 
 def final_positions(gait, perturbations, steps: int = EPISODE_STEPS) -> np.ndarray:
@@ -122,7 +98,7 @@ class RobustTask:
         gait = Gait(np.asarray(genome, dtype=float))
         values, built = [], 0
         for pert in self.perturbations:
-            world, new = world_for(pert.morphology(), pert.physics(), max_worlds=max(8, len(self.perturbations)))
+            world, new = cached_world3d(pert.morphology(), pert.physics(), max_worlds=max(8, len(self.perturbations)))
             built += new
             values.append(score(world.final_position(gait, steps=self.steps), self.fitness))
         return float(np.mean(values)), built
@@ -158,7 +134,7 @@ def robust_experiment(seed: int = 1, budget: int = 450, k: int = TRAIN_WORLDS, h
     arms = {"nominal": (NOMINAL,), "robust": train}
     runs = {}
     for name, perturbations in arms.items():
-        with TaskEvaluator(RobustTask(perturbations, steps=steps), workers=workers) as evaluator:
+        with make_evaluator(RobustTask(perturbations, steps=steps), workers=workers) as evaluator:
             runs[name] = run_budget(GeneticAlgorithm(config, seed=seed), evaluator, budget, name, seed, stream)
     gaits = {"trot": load_gait("trot"), "nominal GA": Gait(runs["nominal"].best_genome),
              "robust GA": Gait(runs["robust"].best_genome)}

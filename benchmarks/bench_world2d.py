@@ -30,11 +30,11 @@ import statistics
 import time
 
 import numpy as np
-from pymunk._chipmunk_cffi import lib
 
 from quadlib import load_gait
 from quadlib.bounds import GeneBounds
 from quadlib.gait import PAPER_GAITS, Gait
+from quadlib.worlds._pymunk import Loop
 from quadlib.worlds.world2d import EPISODE_STEPS, World2D
 
 
@@ -74,11 +74,10 @@ def bench(repeats: int) -> list[tuple]:
     rows.append(("rollout (sample_every=4), trot", *rate(EPISODE_STEPS, timed(lambda: world.rollout(trot),
                                                                              repeats))))
     walker = world.settled()
-    space, dt, n = walker.space._space, walker.dt, 20000
+    loop, n = Loop(walker.space, walker.servos, walker.dt), 20000
 
     def bare():
-        for _ in range(n):
-            lib.cpSpaceStep(space, dt)
+        loop.idle(n)
 
     rows.append(("space step only (settled, no control)", *rate(n, timed(bare, repeats))))
     return rows

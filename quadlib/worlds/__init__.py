@@ -2,8 +2,10 @@
 
 - ``episode``: the episode's constants, once (2500 steps, 200 settle steps, 1/240 s, gravity).
 - ``world3d``: the paper's quadruped in PyBullet (exact: the original's final positions, bit for bit).
-- ``world2d`` (with ``walker2d`` and its pymunk internals): the same body seen from the side.
-- ``spec``: ``WorldSpec``, a picklable name of a world, and this process's world cache.
+- ``world2d`` (with ``walker2d``; pymunk's private API only in ``_pymunk``): the same body seen from the side.
+- ``spec``: ``WorldSpec``, a picklable name of a world, and its fitness of a genome.
+- ``cache``: this thread's worlds, kept for reuse (the one world cache).
+- ``perturbation``: ``Perturbation``, a world with body fields scaled and another ground friction.
 - ``toy``: instant pure-Python worlds for tests.
 - ``camera``: TinyRenderer frames of the 3D world.
 

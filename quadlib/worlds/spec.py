@@ -2,8 +2,9 @@
 
 The engine never imports a world itself. A spec names one (``"3d"``, ``"2d"``,
 a toy world below, or any ``"module:Class"``), and ``fitness_of(spec, genome)``
-builds that world once per thread (``quadlib.worlds.cache``, keyed by the spec), runs ``world.final_position(gait, steps=...)`` and scores the final
-(x, y) with a fitness of ``quadlib.fitness``. Pool and Dask workers call the
+builds that world once per thread (``quadlib.worlds.cache``, keyed by the spec),
+runs ``world.final_position(gait, steps=...)`` and scores the final (x, y) with a
+fitness of ``quadlib.fitness``. Pool and Dask workers call the
 same function, so each keeps its world alive across generations.
 
 A world class is built as ``World(morphology=...)`` (``morphology`` only when the

@@ -27,7 +27,8 @@ from quadlib.bounds import GeneBounds
 from quadlib.fitness import DEFAULT_FITNESS
 from quadlib.gait import PAPER_GAITS, Gait, as_gait, load_gait
 from quadlib.body.morphology import PAPER_BODY
-from quadlib.worlds.world3d import EPISODE_STEPS, SETTLE_STEPS, TIME_STEP, Physics, World3D
+from quadlib.worlds.episode import EPISODE_STEPS, SETTLE_STEPS, TIME_STEP
+from quadlib.worlds.world3d import Physics, World3D
 from quadlib.fitness import score
 from quadlib.course.experiments.beyond.stats import spearman
 

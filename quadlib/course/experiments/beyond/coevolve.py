@@ -24,11 +24,11 @@ Every other body field (torso, radii, friction) stays the paper's. The same GA
 crossover and point mutation work on any genome length; the hip-mode gene is a
 number like the others and only its side of 0.5 matters.
 
-Each distinct body needs its own ``World3D`` (built, dropped and settled for 200
-steps, snapshot saved): ``CoevolutionTask`` keeps the last few per process
-(``quadlib.worlds.cache``). Children that inherit their body genes from a parent reuse
-its world; a new body costs one build (about 0.04 s, plus the settle) on top of
-the evaluation (about 0.1 s for 2500 steps).
+Each distinct body needs its own ``World3D`` (a pybullet client with that body's
+URDF): ``CoevolutionTask`` keeps the last few per thread (``quadlib.worlds.cache``).
+Children that inherit their body genes from a parent reuse its world; a new body
+costs one build (about 0.04 s) on top of the evaluation (about 0.1 s for 2500
+steps). Every run starts from an empty world, so a reused world gives the same bits.
 """
 
 from __future__ import annotations

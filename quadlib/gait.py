@@ -26,12 +26,14 @@ import json
 import math
 from dataclasses import dataclass
 from importlib import resources
+from numbers import Real
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from quadlib.errors import GaitError  # re-exported: quadlib.gait.GaitError
+from quadlib.errors import GaitError, ResultError  # GaitError re-exported: quadlib.gait.GaitError
+from quadlib.io import read_json
 
 STEPS_PER_SECOND = 240  # pybullet's default time step, 1/240 s (never changed by the paper)
 
@@ -78,14 +80,16 @@ class JointParams:
 
 
 def _as_genes(values) -> np.ndarray:
-    if isinstance(values, (str, bytes, Mapping)):
+    if isinstance(values, (str, bytes, Mapping)) or not hasattr(values, "__len__"):
         raise GaitError(f"a gait vector is a list of {N_GENES} numbers, got {type(values).__name__}")
+    if not isinstance(values, np.ndarray):
+        bad = next((i for i, v in enumerate(values) if not _is_number(v)), None)
+        if bad is not None:
+            where = describe_gene(bad) if bad < N_GENES else f"entry {bad}"
+            raise GaitError(f"{where} is not a number: {_short(values[bad])}")
     try:
         arr = np.asarray(values, dtype=float)
-    except (TypeError, ValueError) as exc:
-        bad = next((i for i, v in enumerate(values) if not _is_number(v)), None)
-        if bad is not None and bad < N_GENES:
-            raise GaitError(f"{describe_gene(bad)} is not a number: {values[bad]!r}") from None
+    except (TypeError, ValueError, OverflowError) as exc:
         raise GaitError(f"a gait vector holds {N_GENES} numbers: {exc}") from None
     if arr.ndim != 1:
         raise GaitError(f"a gait vector is flat ({N_GENES} numbers), got an array of shape {arr.shape}")
@@ -98,17 +102,39 @@ def _as_genes(values) -> np.ndarray:
     if bad.size:
         i = int(bad[0])
         raise GaitError(f"{describe_gene(i)} is not finite: {arr[i]}")
+    _check_signs(arr)
     return arr
 
 
+def _check_signs(arr: np.ndarray) -> None:
+    """Force and frequency are never negative (zero is a gait: limp joints, or a held pose).
+
+    A negative force is no torque limit at all. A negative frequency adds nothing:
+    sin(-f t + p) = sin(f t + 180 deg - p), the positive frequency with each phase p
+    replaced by 180 - p, so refusing it loses no gait and catches sign slips.
+    """
+    if arr[1] < 0:
+        raise GaitError(f"{describe_gene(1)} is a motor torque limit in N*m, >= 0; got {arr[1]}")
+    if arr[0] < 0:
+        raise GaitError(f"{describe_gene(0)} is a rate in rad/step, >= 0; got {arr[0]} "
+                        "(a negative frequency is the positive one with each phase p replaced by 180 - p)")
+
+
 def _is_number(v) -> bool:
-    if isinstance(v, bool):
+    """A real number (a JSON number): not a bool, not a string that looks like one, not too big for a float."""
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (Real, np.number)):
         return False
     try:
         float(v)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         return False
     return True
+
+
+def _short(value, limit: int = 40) -> str:
+    """``repr(value)``, cut to ``limit`` characters (error messages stay one short line)."""
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 class Gait:
@@ -122,6 +148,8 @@ class Gait:
     __slots__ = ("_genes", "name")
 
     def __init__(self, genes: Sequence[float], name: str | None = None):
+        if name is not None and not isinstance(name, str):
+            raise GaitError(f"a gait's name is text, got {type(name).__name__} {_short(name)}")
         arr = _as_genes(genes)
         arr.setflags(write=False)
         self._genes = arr
@@ -165,6 +193,9 @@ class Gait:
         for joint in JOINT_NAMES:
             if joint not in joints:
                 raise GaitError(f"field 'joints' lacks joint {joint!r}")
+            if not isinstance(joints[joint], Mapping):
+                raise GaitError(f"joint {joint!r} is an object {{max_angle, offset, phase}}, "
+                                f"got {type(joints[joint]).__name__}")
             for field in TRIPLET_FIELDS:
                 if field not in joints[joint]:
                     raise GaitError(f"joint {joint!r} lacks field {field!r}")
@@ -293,14 +324,45 @@ class Gait:
 
 
 def gait_from_data(data) -> Gait:
-    """A gait from parsed JSON: a 26-number list, a gait object, or ``{"best_genome": [...]}``."""
-    if isinstance(data, Mapping) and "best_genome" in data and "genes" not in data:
-        return Gait(data["best_genome"], name=data.get("name"))
+    """A gait from parsed JSON: a 26-number list, a gait object, or ``{"best_genome": [...]}``.
+
+    A saved result of another kind (a checkpoint, a sweep, an experiment's result, ...) is
+    refused with a ``GaitError`` that says what it is.
+    """
     if isinstance(data, Mapping):
+        kind = saved_kind(data)
+        if kind is not None:
+            raise GaitError(f"this is {kind}, not a gait")
+        if "best_genome" in data and "genes" not in data:
+            return Gait(data["best_genome"], name=data.get("name"))
         return Gait.from_dict(data)
     if isinstance(data, list):
         return Gait(data)
-    raise GaitError(f"a gait is a list of {N_GENES} numbers or a gait object, got {type(data).__name__}")
+    raise GaitError(f"a gait is a list of {N_GENES} numbers or a gait object, got "
+                    f"{'null' if data is None else type(data).__name__}")
+
+
+def saved_kind(data: Mapping) -> str | None:
+    """What a parsed JSON object is when it is one of quadlib's saved files but not a gait (else None).
+
+    Recognised by the fields each kind always writes; ``gait_from_data`` names the kind when it refuses one.
+    """
+    keys = set(data)
+    if "format" in keys and "state" in keys:
+        return "an evolution checkpoint (replay the run's --out result file instead)"
+    if "experiment" in keys:
+        return f"the result of the experiment {_short(data['experiment'])}"
+    if {"forces", "frequencies", "x"} <= keys:
+        return "a force x frequency sweep (quadlib sweep2d)"
+    if {"reference", "runs", "settings"} <= keys:
+        return "a sensitivity sweep (quadlib sensitivity)"
+    if {"runs", "settings"} <= keys:
+        return "a GA-against-random-search comparison (quadlib ga-baseline)"
+    if "gaits" in keys and isinstance(data["gaits"], Mapping):
+        return "a library of gaits (give one gait's name instead)"
+    if keys and all(isinstance(v, Mapping) and "final_position" in v for v in data.values()):
+        return "a table of runs (quadlib reproduce's paper_gaits.json)"
+    return None
 
 
 def as_gait(value) -> Gait:
@@ -321,6 +383,13 @@ def _gait_library() -> dict:
 PAPER_GAITS = ("boogie", "pacing", "trot", "speed_boat")
 
 
+def _key(name) -> str:
+    """A gait name as the library spells it: ``"Speed Boat"`` and ``"speed-boat"`` are ``"speed_boat"``."""
+    if not isinstance(name, str):
+        raise GaitError(f"a gait's name is text, got {type(name).__name__}")
+    return name.strip().lower().replace(" ", "_").replace("-", "_")
+
+
 def gait_names() -> list[str]:
     return list(_gait_library())
 
@@ -328,9 +397,9 @@ def gait_names() -> list[str]:
 def gait_info(name: str) -> dict:
     """Provenance of a shipped gait: frequency, likely fitness, notes."""
     library = _gait_library()
-    key = name.strip().lower().replace(" ", "_").replace("-", "_")
+    key = _key(name)
     if key not in library:
-        raise GaitError(f"unknown gait {name!r}; known gaits: {', '.join(library)}")
+        raise GaitError(f"unknown gait {_short(name)}; known gaits: {', '.join(library)}")
     return library[key]
 
 
@@ -341,31 +410,56 @@ def load_gait(name: str) -> Gait:
 
 
 def load_gait_file(path: str | Path) -> Gait:
-    """A gait from a JSON file (26-number list, gait object or an evolution result)."""
-    path = Path(path)
+    """A gait from a JSON file (26-number list, gait object or an evolution result).
+
+    Raises ``ResultError`` when the file cannot be read as JSON (missing, a folder, not UTF-8
+    text, empty, broken) and ``GaitError`` when the JSON is not a gait; both name the file.
+    """
+    if "\0" in str(path):
+        raise ResultError(f"{_short(str(path))}: no such gait file (a file name has no NUL character)")
+    data = read_json(path, "gait file")
     try:
-        text = path.read_text()
-    except FileNotFoundError:
-        raise GaitError(f"no such gait file: {path}") from None
-    except OSError as exc:
-        raise GaitError(f"cannot read gait file {path}: {exc.strerror}") from None
-    try:
-        return Gait.from_json(text)
+        return gait_from_data(data)
     except GaitError as exc:
         raise GaitError(f"{path}: {exc}") from None
 
 
 def resolve_gait(name_or_file: str) -> Gait:
     """A CLI argument: a shipped gait name, else a JSON file path."""
-    key = name_or_file.strip().lower().replace(" ", "_").replace("-", "_")
-    if key in _gait_library():
-        return load_gait(key)
+    if not isinstance(name_or_file, str):
+        raise GaitError(f"a gait is named by text (a gait's name or a JSON file), got {type(name_or_file).__name__}")
+    if _key(name_or_file) in _gait_library():
+        return load_gait(name_or_file)
     path = Path(name_or_file)
-    if path.suffix.lower() == ".json" or path.exists():
+    if path.suffix.lower() == ".json" or _exists(path):
         return load_gait_file(path)
     raise GaitError(
-        f"unknown gait {name_or_file!r}: not a known gait ({', '.join(_gait_library())}) nor a JSON file"
+        f"unknown gait {_short(name_or_file)}: not a known gait ({', '.join(_gait_library())}) nor a JSON file"
     )
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except (OSError, ValueError):  # a name too long for a path, or one with a NUL byte: no such file
+        return False
+
+
+def check_simulatable(gait: Gait) -> Gait:
+    """``gait`` if running it can show a gait; a ``GaitError`` with the reason if not.
+
+    A ``Gait`` may carry force 0 (the GA's bounds include it; limp joints are a test case)
+    and frequency 0 (a held pose), but neither moves the robot: with force 0 the motors
+    exert no torque and the body just slumps; with frequency 0 every target is a constant.
+    Use this before simulating a gait somebody typed or saved by hand.
+    """
+    if gait.force <= 0:
+        raise GaitError(f"{describe_gene(1)} is {gait.force} N*m: the motors exert no torque and the robot "
+                        "only slumps; a gait to simulate needs force > 0")
+    if gait.frequency <= 0:
+        raise GaitError(f"{describe_gene(0)} is {gait.frequency} rad/step: every joint holds one angle and "
+                        "nothing walks; a gait to simulate needs frequency > 0")
+    return gait
 
 
 def stack_genes(gaits: Iterable) -> np.ndarray:

@@ -6,8 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from quadlib.gait import (GENE_NAMES, JOINT_NAMES, N_GENES, Gait, GaitError, gene_index, hz, load_gait,
-                          load_gait_file, rad_per_step, resolve_gait)
+from quadlib.errors import ResultError
+from quadlib.gait import (GENE_NAMES, JOINT_NAMES, N_GENES, Gait, GaitError, check_simulatable, gait_from_data,
+                          gene_index, hz, load_gait, load_gait_file, rad_per_step, resolve_gait)
 
 TROT = load_gait("trot")
 
@@ -124,7 +125,7 @@ def test_gait_names_are_forgiving_about_case_and_separators():
 
 
 def test_gait_file_errors_name_the_file(tmp_path):
-    with pytest.raises(GaitError, match="no such gait file"):
+    with pytest.raises(ResultError, match="missing.json: no such gait file"):
         load_gait_file(tmp_path / "missing.json")
     bad = tmp_path / "short.json"
     bad.write_text("[1, 2, 3]")
@@ -142,3 +143,110 @@ def test_from_parts_builds_the_same_vector():
     again = Gait.from_parts(TROT.frequency, TROT.force, TROT.max_angle, TROT.offset, TROT.phase)
     assert again == TROT
     assert gene_index("RF-dist.phase") == 25
+
+
+def test_a_negative_force_is_never_a_gait():
+    with pytest.raises(GaitError, match=r"gene 1 \(force\) is a motor torque limit in N\*m, >= 0; got -1.0"):
+        TROT.with_gene("force", -1.0)
+
+
+def test_a_negative_frequency_is_refused_with_its_positive_equivalent():
+    with pytest.raises(GaitError, match=r"gene 0 \(frequency\) .* >= 0; got -0.12 .*180 - p"):
+        TROT.with_gene("frequency", -0.12)
+
+
+def test_force_zero_and_frequency_zero_are_still_gaits():
+    assert TROT.with_gene("force", 0.0).force == 0.0
+    assert TROT.with_gene("frequency", 0.0).frequency == 0.0
+
+
+@pytest.mark.parametrize("gene, value, reason", [
+    ("force", 0.0, r"gene 1 \(force\) is 0.0 N\*m: the motors exert no torque"),
+    ("frequency", 0.0, r"gene 0 \(frequency\) is 0.0 rad/step: every joint holds one angle"),
+])
+def test_check_simulatable_refuses_a_gait_that_cannot_move_and_says_why(gene, value, reason):
+    with pytest.raises(GaitError, match=reason):
+        check_simulatable(TROT.with_gene(gene, value))
+
+
+def test_check_simulatable_passes_a_paper_gait_through():
+    assert check_simulatable(TROT) is TROT
+
+
+@pytest.mark.parametrize("value", [True, "0.12", None, [1.0], {"a": 1}])
+def test_a_gene_that_is_not_a_json_number_is_named(value):
+    genes = TROT.to_vector()
+    genes[0] = value
+    with pytest.raises(GaitError, match=r"gene 0 \(frequency\) is not a number"):
+        Gait(genes)
+
+
+def test_a_number_too_large_for_a_float_is_named():
+    genes = TROT.to_vector()
+    genes[3] = 10 ** 400
+    with pytest.raises(GaitError, match=r"gene 3 \(LH-prox.offset\) is not a number: 1000"):
+        Gait(genes)
+
+
+def test_a_name_that_is_not_text_is_refused():
+    with pytest.raises(GaitError, match="a gait's name is text, got list"):
+        gait_from_data({**TROT.to_dict(), "name": [1]})
+
+
+def test_a_joint_that_is_not_an_object_is_named():
+    data = TROT.to_dict()
+    del data["genes"]
+    data["joints"]["LF-dist"] = 5
+    with pytest.raises(GaitError, match="joint 'LF-dist' is an object"):
+        gait_from_data(data)
+
+
+@pytest.mark.parametrize("data", [None, "trot", 3, 1.5, True])
+def test_json_that_is_neither_a_list_nor_an_object_is_not_a_gait(data):
+    with pytest.raises(GaitError, match="a gait is a list of 26 numbers or a gait object"):
+        gait_from_data(data)
+
+
+SAVED_OF_OTHER_KINDS = {
+    "checkpoint": ({"format": "quadlib.evolution.checkpoint", "version": 1, "settings": {}, "state": {}},
+                   "an evolution checkpoint"),
+    "sweep": ({"gait": {}, "forces": [1], "frequencies": [0.1], "x": [[0]], "steps": 400}, "sweep2d"),
+    "experiment": ({"experiment": "compare", "runs": [], "settings": {}}, "the experiment 'compare'"),
+    "ga baseline": ({"settings": {}, "runs": [], "elapsed_s": 1}, "ga-baseline"),
+    "sensitivity": ({"settings": {}, "reference": {}, "runs": []}, "sensitivity"),
+    "gait library": ({"_about": "", "gaits": {"trot": {}}}, "a library of gaits"),
+    "reproduce table": ({"trot": {"final_position": [0, 0, 0], "fitness": {}, "fell": False}}, "paper_gaits.json"),
+}
+
+
+@pytest.mark.parametrize("data, kind", SAVED_OF_OTHER_KINDS.values(), ids=SAVED_OF_OTHER_KINDS.keys())
+def test_a_saved_file_of_another_kind_is_named_not_read_as_a_gait(data, kind):
+    with pytest.raises(GaitError, match=f"this is .*{kind}.*, not a gait"):
+        gait_from_data(data)
+
+
+@pytest.mark.parametrize("content, problem", [
+    (b"", "the file is empty"),
+    (b"\xff\xfe\x00[", "not a text \\(UTF-8\\) gait file"),
+    (b"[1, 2", "not valid JSON"),
+])
+def test_a_gait_file_that_is_not_json_text_is_a_result_error_naming_the_file(tmp_path, content, problem):
+    path = tmp_path / "g.json"
+    path.write_bytes(content)
+    with pytest.raises(ResultError, match=f"g.json: {problem}"):
+        load_gait_file(path)
+
+
+@pytest.mark.parametrize("argument", ["a\0b.json", "x" * 5000, "x" * 5000 + ".json"])
+def test_an_impossible_file_name_is_a_clear_error(argument):
+    with pytest.raises((GaitError, ResultError)):
+        resolve_gait(argument)
+
+
+def test_every_shipped_evolution_result_loads_as_its_best_gait():
+    from quadlib.io import shipped, shipped_names
+    names = shipped_names("evolved")
+    assert names
+    for name in names:
+        data = json.loads(shipped("evolved", f"{name}.json").read_text())
+        assert gait_from_data(data).to_vector() == data["best_genome"]

@@ -390,6 +390,11 @@ def _key(name) -> str:
     return name.strip().lower().replace(" ", "_").replace("-", "_")
 
 
+def is_gait_name(text) -> bool:
+    """True if ``text`` names a shipped gait (forgiving about case, spaces and dashes)."""
+    return isinstance(text, str) and _key(text) in _gait_library()
+
+
 def gait_names() -> list[str]:
     return list(_gait_library())
 
@@ -428,7 +433,7 @@ def resolve_gait(name_or_file: str) -> Gait:
     """A CLI argument: a shipped gait name, else a JSON file path."""
     if not isinstance(name_or_file, str):
         raise GaitError(f"a gait is named by text (a gait's name or a JSON file), got {type(name_or_file).__name__}")
-    if _key(name_or_file) in _gait_library():
+    if is_gait_name(name_or_file):
         return load_gait(name_or_file)
     path = Path(name_or_file)
     if path.suffix.lower() == ".json" or _exists(path):

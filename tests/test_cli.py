@@ -37,9 +37,11 @@ def test_simulate_reads_a_gait_file(tmp_path):
 
 @pytest.mark.parametrize("args, message", [
     (["simulate", "gallop"], "unknown gait 'gallop'"),
-    (["simulate", "missing.json"], "no such gait file"),
-    (["simulate", "trot", "--steps", "ten"], "expected a whole number"),
-    (["simulate", "trot", "--steps", "50"], "steps must be a whole number >= settle_steps (200)"),
+    (["simulate", "missing.json"], "missing.json: no such gait or evolution result file"),
+    (["simulate", "trot", "--steps", "ten"], "argument --steps: expected a whole number"),
+    (["simulate", "trot", "--steps", "50"], "argument --steps: expected a whole number of simulation steps "
+                                            "(settle included) in 200..144000, got 50"),
+    (["simulate", "trot", "--steps", "100000000"], "in 200..144000, got 100000000"),
     (["reproduce"], "--out"),
 ])
 def test_bad_input_exits_2_with_one_line_and_no_traceback(args, message, capsys):
@@ -50,7 +52,7 @@ def test_bad_input_exits_2_with_one_line_and_no_traceback(args, message, capsys)
 
 
 @pytest.mark.parametrize("content, message", [
-    ("[0.1, 2", "broken JSON"),
+    ("[0.1, 2", "not valid JSON"),
     ("[1, 2, 3]", "26 genes, got 3"),
     ("[0.12, 3, NaN" + ", 1" * 23 + "]", "gene 2 (LH-prox.max_angle) is not finite"),
 ])

@@ -1,4 +1,4 @@
-"""``python -m quadlib evolve``: the contract of its options and of its JSON output."""
+"""``quadlib evolve``: the contract of its options and of its JSON output (replays: test_cli_replay.py)."""
 
 import json
 import subprocess
@@ -35,14 +35,6 @@ def test_evolve_prints_one_line_per_generation(tmp_path, capsys):
     lines = capsys.readouterr().out.splitlines()
     assert [line.split()[:2] for line in lines[:2]] == [["gen", "0"], ["gen", "1"]]
     assert all(word in lines[0] for word in ("best", "mean", "evals/s", "ETA"))
-
-
-def test_the_best_genome_replays_with_simulate(tmp_path, capsys):
-    status, out = evolve_cli(tmp_path, "--quiet")
-    capsys.readouterr()
-    assert main(["simulate", str(out), "--steps", "300", "--json"]) == 0
-    replay = json.loads(capsys.readouterr().out)
-    assert replay["fitness"]["abs_x_minus_abs_y"] == json.loads(out.read_text())["best_fitness"]
 
 
 @pytest.mark.parametrize("fitness", ["x_minus_abs_y", "euclidean"])
@@ -93,6 +85,9 @@ BAD_ARGUMENTS = {
     "workers and scheduler": (["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "not both"),
     "seed not a number": (["--seed", "one"], "--seed"),
     "mutation rate above 1": (["--mutation-rate", "2"], "--mutation-rate"),
+    "steps beyond ten simulated minutes": (["--steps", "144001"], "argument --steps: expected a whole number of "
+                                           "simulation steps (settle included) in 200..144000, got 144001"),
+    "workers beyond the bound": (["--workers", "100000"], "argument --workers: expected a number of processes in 1..256"),
 }
 
 
@@ -120,3 +115,16 @@ def test_bad_arguments_from_the_shell_print_no_traceback(tmp_path):
                            "--population", "-3"], capture_output=True, text=True)
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_an_out_whose_folder_cannot_be_made_exits_2_before_the_run(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    assert main(["evolve", *FAST, "--out", str(blocker / "run.json")]) == 2
+    err = capsys.readouterr().err
+    assert "a_file: is a file, not a folder (the folder of --out)" in err and len(err.strip().splitlines()) == 1
+
+
+def test_an_out_that_is_a_folder_exits_2(tmp_path, capsys):
+    assert main(["evolve", *FAST, "--out", str(tmp_path)]) == 2
+    assert f"--out {tmp_path} is a folder, not a file" in capsys.readouterr().err

@@ -15,46 +15,17 @@ Bad arguments exit with status 2 and one line on stderr; a failed run (a worker 
 from __future__ import annotations
 
 import argparse
-import math
 import shlex
 import sys
 from pathlib import Path
 
+from quadlib.cli.args import CliError, count, frequency, out_file, probability, seed, steps, workers
 from quadlib.evolution.operators import MUTATIONS
 from quadlib.fitness import FITNESSES
 from quadlib.gait import GaitError
 
 EXIT_BAD_INPUT = 2
 EXIT_RUN_FAILED = 1
-
-
-def _whole(minimum: int):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f"expected a number >= {minimum}, got {value}")
-        return value
-    return parse
-
-
-def _real(accept, expected: str):
-    """An argparse type: a float for which ``accept(value)`` holds, else "expected <expected>"."""
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            value = math.nan
-        if not accept(value):
-            raise argparse.ArgumentTypeError(f"expected {expected}, got {text!r}")
-        return value
-    return parse
-
-
-_frequency = _real(lambda v: math.isfinite(v) and v > 0, "a positive number of rad/step")
-_probability = _real(lambda v: 0.0 <= v <= 1.0, "a probability in [0, 1]")
 
 
 DEFAULT_RATES = {"point": 0.01, "gaussian": 0.1}  # the paper's per-child rate; ours per gene
@@ -65,22 +36,22 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     ev = subparsers.add_parser("evolve", help="evolve a gait with the paper's genetic algorithm",
                                description=__doc__.split("\n\n")[0])
     ev.add_argument("--world", choices=("3d", "2d"), default="3d", help="the world to evolve in (default 3d)")
-    ev.add_argument("--frequency", type=_frequency, default=0.12,
+    ev.add_argument("--frequency", type=frequency, default=0.12,
                     help="the fixed frequency, rad/step (default 0.12, the paper's Trot)")
     ev.add_argument("--fitness", choices=tuple(FITNESSES), default="abs_x_minus_abs_y",
                     help="fitness of the final position (default abs_x_minus_abs_y, the paper's code)")
-    ev.add_argument("--population", type=_whole(1), default=30, help="individuals per generation (default 30)")
-    ev.add_argument("--generations", type=_whole(1), default=20, help="generations in all (default 20)")
-    ev.add_argument("--seed", type=_whole(0), default=1, help="random seed (default 1)")
-    ev.add_argument("--workers", type=_whole(1), default=None,
+    ev.add_argument("--population", type=count, default=30, help="individuals per generation (default 30)")
+    ev.add_argument("--generations", type=count, default=20, help="generations in all (default 20)")
+    ev.add_argument("--seed", type=seed, default=1, help="random seed (default 1)")
+    ev.add_argument("--workers", type=workers, default=None,
                     help="processes evaluating in parallel (default 1: serial)")
     ev.add_argument("--scheduler", default=None, metavar="ADDRESS",
                     help="evaluate on a Dask cluster instead (e.g. tcp://10.0.0.5:8786)")
     ev.add_argument("--mutation", choices=tuple(MUTATIONS), default="point",
                     help="mutation operator (default point: the paper's; gaussian: small steps, not the paper's)")
-    ev.add_argument("--mutation-rate", type=_probability, default=None,
+    ev.add_argument("--mutation-rate", type=probability, default=None,
                     help="per child for point (default 0.01, the paper's), per gene for gaussian (default 0.1)")
-    ev.add_argument("--steps", type=_whole(1), default=2500, help="simulation steps per evaluation (default 2500)")
+    ev.add_argument("--steps", type=steps, default=2500, help="simulation steps per evaluation (default 2500)")
     ev.add_argument("--out", required=True, type=Path, metavar="FILE", help="the result, JSON")
     ev.add_argument("--checkpoint", type=Path, default=None, metavar="FILE",
                     help="the run's state after every generation, JSON")
@@ -117,10 +88,11 @@ def _error(message: str, status: int = EXIT_BAD_INPUT) -> int:
 
 
 def _check_writable(path: Path, what: str) -> str | None:
-    if path.is_dir():
-        return f"{what} {path} is a folder, not a file"
-    if path.parent.exists() and not path.parent.is_dir():
-        return f"{what} {path}: {path.parent} is not a folder"
+    """None if ``path`` can be written (its folder is made and tried now, before the run), else why not."""
+    try:
+        out_file(path, what)
+    except CliError as exc:
+        return str(exc)
     return None
 
 
@@ -133,7 +105,8 @@ def run(args) -> int:
         return _error("--resume needs --checkpoint FILE (the run to continue)")
     if args.scheduler and args.workers is not None:
         return _error("give --workers (local processes) or --scheduler (a Dask cluster), not both")
-    for path, what in ((args.out, "--out"), (args.checkpoint, "--checkpoint")):
+    checkpoint = None if args.resume else args.checkpoint  # a resumed one is checked as it is read
+    for path, what in ((args.out, "--out"), (checkpoint, "--checkpoint")):
         problem = path is not None and _check_writable(path, what)
         if problem:
             return _error(problem)

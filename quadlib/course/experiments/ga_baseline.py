@@ -20,9 +20,7 @@ Command line (writes the JSON that notebook 03 loads)::
 
 from __future__ import annotations
 
-import argparse
 import json
-import shlex
 import sys
 import time
 from dataclasses import dataclass
@@ -30,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from quadlib.bounds import PAPER_FREQUENCY, GeneBounds
+from quadlib.bounds import GeneBounds
 from quadlib.evolution import GAConfig, WorldSpec, evolve, make_evaluator
 from quadlib.io import saved_json_text
 
@@ -164,28 +162,3 @@ def load_comparison(name_or_path) -> dict:
         raise FileNotFoundError(f"no saved comparison {name_or_path!r} (looked for {path} and "
                                 f"data/results/{path.stem}.json)")
     return json.loads(text)
-
-
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m quadlib.course.experiments.ga_baseline", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--world", choices=("2d", "3d"), default="2d")
-    parser.add_argument("--fitness", default="abs_x_minus_abs_y")
-    parser.add_argument("--frequency", type=float, default=PAPER_FREQUENCY, help="fixed, rad/step (default 0.12)")
-    parser.add_argument("--generations", type=int, default=100)
-    parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
-    parser.add_argument("--steps", type=int, default=2500)
-    parser.add_argument("--workers", type=int, default=1)
-    parser.add_argument("--out", type=Path, required=True)
-    args = parser.parse_args(argv)
-    spec = WorldSpec(args.world, steps=args.steps, fitness=args.fitness)
-    result = compare_with_random(spec, GAConfig.paper(args.frequency), args.generations, args.seeds, args.workers)
-    words = sys.argv[1:] if argv is None else list(argv)
-    result["command"] = "python -m quadlib.course.experiments.ga_baseline " + " ".join(shlex.quote(w) for w in words)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result) + "\n")
-    print(f"wrote {args.out} in {result['elapsed_s']:.0f} s")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -20,10 +20,8 @@ The committed sweep was made with (1080 perturbed runs, 7.5 minutes on one core 
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
-import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -211,28 +209,3 @@ def load_results(path=None) -> dict:
     else:
         text = Path(path).read_text()
     return json.loads(text)
-
-
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m quadlib.course.experiments.sensitivity", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--n", type=int, default=30, help="perturbed runs per gait, kind and scale (default 30)")
-    parser.add_argument("--scales", type=float, nargs="+", default=list(SWEEP_SCALES))
-    parser.add_argument("--kinds", nargs="+", choices=KINDS, default=list(KINDS))
-    parser.add_argument("--gaits", nargs="+", default=list(PAPER_GAITS))
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--workers", type=int, default=1, help="processes (default 1)")
-    parser.add_argument("--out", type=Path, required=True, help="JSON file to write")
-    args = parser.parse_args(argv)
-    command = "python -m quadlib.course.experiments.sensitivity " + " ".join(argv if argv is not None else sys.argv[1:])
-    results = sweep(args.gaits, args.n, args.kinds, args.scales, args.seed, args.workers,
-                    progress=lambda m: print(m, flush=True))
-    results = {"command": command, **results}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(results, indent=1) + "\n")
-    print(format_summary(summarise(results)))
-    print(f"wrote {args.out} in {results['seconds']} s")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -15,17 +15,14 @@ Command line (writes the JSON that notebook 02 loads)::
 
 from __future__ import annotations
 
-import argparse
 import json
-import shlex
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from quadlib.gait import Gait, GaitError, as_gait, resolve_gait
+from quadlib.gait import Gait, GaitError, as_gait
 from quadlib.io import saved_json_text
 from quadlib.worlds.world2d import EPISODE_STEPS, World2D
 
@@ -148,40 +145,3 @@ def plot_sweep(sweep: Sweep, ax=None, mark_gait: bool = True, vmax: float | None
     ax.set_title(f"{sweep.gait.name or 'gait'} in 2D: distance after {sweep.steps} steps ({seconds:.1f} s), "
                  f"{sweep.x.size} runs", fontsize="medium")
     return ax
-
-
-def _linspace(text_values, label):
-    low, high, n = text_values
-    try:
-        return np.linspace(float(low), float(high), int(n))
-    except ValueError:
-        raise GaitError(f"--{label} takes LOW HIGH N (two numbers and a count), got {text_values}") from None
-
-
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m quadlib.course.experiments.sweep2d", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--gait", default="trot", help="a paper gait's name or a gait JSON file")
-    parser.add_argument("--forces", nargs=3, default=["0.25", "5", "20"], metavar=("LOW", "HIGH", "N"))
-    parser.add_argument("--frequencies", nargs=3, default=["0.02", "0.4", "20"], metavar=("LOW", "HIGH", "N"))
-    parser.add_argument("--steps", type=int, default=EPISODE_STEPS)
-    parser.add_argument("--workers", type=int, default=1)
-    parser.add_argument("--out", type=Path, required=True)
-    args = parser.parse_args(argv)
-    try:
-        result = sweep_force_frequency(resolve_gait(args.gait), _linspace(args.forces, "forces"),
-                                       _linspace(args.frequencies, "frequencies"), steps=args.steps,
-                                       workers=args.workers, progress=sys.stdout)
-    except GaitError as exc:
-        print(f"quadlib.course.experiments.sweep2d: error: {exc}", file=sys.stderr)
-        return 2
-    argv_text = " ".join(shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv))
-    result.command = f"python -m quadlib.course.experiments.sweep2d {argv_text}"
-    result.save(args.out)
-    best = result.best()
-    print(f"wrote {args.out} in {result.seconds:.1f} s; farthest: {best['distance']:.2f} m at "
-          f"force {best['force']:.3g} N*m, frequency {best['frequency']:.3g} rad/step")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -11,7 +11,7 @@
 - ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
 - ``plots`` and ``report``: the notebook's figures and text tables.
 
-Run the long experiments with ``python -m quadlib.course.experiments.beyond <experiment> --out FILE``.
+Run the long experiments with ``quadlib beyond <experiment> --out FILE``.
 """
 
 from quadlib.course.experiments.beyond.budget import BudgetRun, run_budget

@@ -1,6 +1,6 @@
 """The four experiments by name, with the settings of the saved results as defaults.
 
-``run_experiment("compare")`` runs what ``python -m quadlib.course.experiments.beyond compare`` runs;
+``run_experiment("compare")`` runs what ``quadlib beyond compare`` runs;
 keyword arguments override a setting (``run_experiment("compare", budget=60)``).
 """
 

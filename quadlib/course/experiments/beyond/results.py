@@ -2,16 +2,17 @@
 
 Each file holds ``{"experiment", "command", "settings", "elapsed_s", "machine",
 "quadlib_version", ...results}``; ``command`` is the exact command line that
-made it (``python -m quadlib.course.experiments.beyond <name> ...``), so a reader can re-run it.
+made it (``quadlib beyond <name> ...``), so a reader can re-run it.
 """
 
 from __future__ import annotations
 
-import json
 import os
 import platform
 from importlib import resources
 from pathlib import Path
+
+from quadlib.io import read_json
 
 EXPERIMENTS = ("coevolve", "compare", "robust", "fidelity")
 
@@ -26,12 +27,10 @@ def result_path(name: str) -> Path:
 def load_result(name_or_path) -> dict:
     """A saved result: by experiment name (``"compare"``) or by file path."""
     path = result_path(name_or_path) if name_or_path in EXPERIMENTS else Path(name_or_path)
-    try:
-        return json.loads(path.read_text())
-    except FileNotFoundError:
-        raise FileNotFoundError(f"no saved result at {path}: make it with `python -m quadlib.course.experiments.beyond "
-                                f"{name_or_path if name_or_path in EXPERIMENTS else '<experiment>'} --out {path}`"
-                                ) from None
+    if not path.is_file() and not path.is_dir():
+        raise FileNotFoundError(f"no saved result at {path}: make it with `quadlib beyond "
+                                f"{name_or_path if name_or_path in EXPERIMENTS else '<experiment>'} --out {path}`")
+    return read_json(path, "experiment result")
 
 
 def machine() -> dict:

@@ -76,6 +76,6 @@ def test_the_summary_has_one_row_per_gait_kind_and_scale(tiny_sweep):
 
 def test_the_committed_sweep_says_which_command_made_it():
     results = load_results()
-    assert results["command"].startswith("python -m quadlib.course.experiments.sensitivity ")
+    assert results["command"].startswith("quadlib sensitivity ")
     assert len(results["runs"]) == (len(results["settings"]["gaits"]) * len(results["settings"]["kinds"])
                                     * len(results["settings"]["scales"]) * results["settings"]["n"])

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quadlib import GaitError, load_gait
-from quadlib.course.experiments.sweep2d import Sweep, load_sweep, main, plot_sweep, sweep_force_frequency
+from quadlib.course.experiments.sweep2d import load_sweep, plot_sweep, sweep_force_frequency
 from quadlib.worlds.world2d import World2D
 
 STEPS = 400
@@ -40,7 +40,7 @@ def test_a_sweep_survives_a_round_trip_through_json(small, tmp_path):
 
 def test_the_shipped_sweep_says_how_it_was_made():
     shipped = load_sweep("nb02_sweep_trot")
-    assert shipped.command.startswith("python -m quadlib.course.experiments.sweep2d")
+    assert shipped.command.startswith("quadlib sweep2d ")
     assert shipped.x.shape == (len(shipped.frequencies), len(shipped.forces))
     assert shipped.gait == load_gait("trot")
 
@@ -67,11 +67,3 @@ def test_bad_grids_are_named(kwargs, message):
     with pytest.raises(GaitError, match=message):
         sweep_force_frequency("trot", steps=STEPS, **kwargs)
 
-
-def test_the_command_line_writes_a_loadable_file(tmp_path, capsys):
-    out = tmp_path / "sweep.json"
-    assert main(["--gait", "boogie", "--forces", "1", "2", "2", "--frequencies", "0.04", "0.08", "2",
-                 "--steps", str(STEPS), "--out", str(out)]) == 0
-    saved = load_sweep(out)
-    assert isinstance(saved, Sweep) and saved.x.shape == (2, 2) and "--gait boogie" in saved.command
-    assert "farthest" in capsys.readouterr().out

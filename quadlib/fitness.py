@@ -14,6 +14,8 @@ from typing import Callable
 
 import numpy as np
 
+from quadlib.errors import ConfigError
+
 
 def abs_x_minus_abs_y(x: float, y: float) -> float:
     return abs(x) - abs(y)
@@ -39,7 +41,7 @@ def fitness_function(name: str) -> Callable[[float, float], float]:
     try:
         return FITNESSES[name]
     except KeyError:
-        raise ValueError(f"unknown fitness {name!r}; choose one of {', '.join(FITNESSES)}") from None
+        raise ConfigError(f"unknown fitness {name!r}; choose one of {', '.join(FITNESSES)}") from None
 
 
 def all_fitnesses(final_position) -> dict[str, float]:

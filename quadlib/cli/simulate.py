@@ -88,9 +88,12 @@ def _is_evolution_result(data) -> bool:
 
 
 def _recorded_spec(world: Mapping) -> WorldSpec:
+    """The run's ``WorldSpec``, checked by building its world once (a junk body or option fails here)."""
     try:
         spec = WorldSpec.from_dict(dict(world))
-    except (TypeError, ValueError) as exc:  # unknown fields, or a WorldError naming the field
+        if spec.world in REPLAYABLE_WORLDS:
+            getattr(spec.build(), "close", lambda: None)()
+    except (TypeError, ValueError, OverflowError) as exc:  # unknown fields, or a WorldError naming the field
         raise ResultError(f"config.world is not a world this quadlib can build: {exc}") from None
     if spec.world not in REPLAYABLE_WORLDS:
         raise ResultError(f"the run was evolved in the world {spec.world!r}; simulate replays "
@@ -99,7 +102,13 @@ def _recorded_spec(world: Mapping) -> WorldSpec:
 
 
 def _reported(value) -> float | None:
-    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+    """The evolution's ``best_fitness`` as a float; None if it recorded none (or junk)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    try:
+        return float(value)
+    except OverflowError:
+        return None
 
 
 def replay_spec(replay: Replay, world: str | None, steps: int | None) -> WorldSpec:

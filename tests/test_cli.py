@@ -79,3 +79,36 @@ def test_reproduce_writes_the_json_contract_and_gifs(tmp_path):
 def test_reproduce_without_gifs_writes_none(tmp_path):
     assert main(["reproduce", "--out", str(tmp_path), "--no-gif", "--steps", "300"]) == 0
     assert not list(tmp_path.glob("*.gif"))
+
+
+BAD_FILES = {
+    "empty": (b"", "bad.json: the file is empty"),
+    "blank": (b"  \n", "bad.json: the file is empty"),
+    "binary": (b"\x89PNG\r\n\x1a\n\x00", "bad.json: not a text (UTF-8) gait or evolution result file"),
+    "latin-1 text": ("[0.12, caf\xe9]".encode("latin-1"), "not a text (UTF-8)"),
+    "json null": (b"null", "bad.json: a gait is a list of 26 numbers or a gait object, got null"),
+    "json string": (b'"trot"', "got str"),
+    "nested junk": (b'[[[1, 2]], {"a": [null]}]', "bad.json: gene 0 (frequency) is not a number"),
+    "deep nesting": (b"[" * 100000 + b"]" * 100000, "bad.json: JSON nested too deeply"),
+}
+
+
+@pytest.mark.parametrize("content, message", BAD_FILES.values(), ids=BAD_FILES.keys())
+def test_a_file_that_is_not_a_gait_exits_2_with_one_line_naming_it(tmp_path, capsys, content, message):
+    path = tmp_path / "bad.json"
+    path.write_bytes(content)
+    assert main(["simulate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_gif_path_that_is_a_folder_exits_2_before_the_run(tmp_path, capsys):
+    assert main(["simulate", "trot", "--gif", str(tmp_path)]) == 2
+    assert f"--gif {tmp_path} is a folder, not a file" in capsys.readouterr().err
+
+
+def test_reproduce_refuses_an_out_folder_it_cannot_write(tmp_path, capsys):
+    blocker = tmp_path / "plain_file"
+    blocker.write_text("")
+    assert main(["reproduce", "--out", str(blocker), "--no-gif"]) == 2
+    assert "plain_file: is a file, not a folder (the --out folder)" in capsys.readouterr().err

@@ -106,3 +106,28 @@ def test_the_experiment_modules_have_no_command_line_of_their_own():
         assert not hasattr(module, "main")
     import importlib.util
     assert importlib.util.find_spec("quadlib.course.experiments.beyond.__main__") is None
+
+
+def shipped_commands():
+    from quadlib.io import shipped, shipped_names
+    for folder in ("results", "evolved"):
+        for name in shipped_names(folder):
+            data = json.loads(shipped(folder, f"{name}.json").read_text())
+            if isinstance(data, dict) and "command" in data:
+                yield f"{folder}/{name}", data["command"]
+
+
+
+SHIPPED_COMMANDS = dict(shipped_commands())
+
+
+@pytest.mark.parametrize("name", SHIPPED_COMMANDS)
+def test_every_shipped_result_records_a_command_quadlib_parses(name):
+    import shlex
+
+    from quadlib.cli.main import build_parser
+    words = shlex.split(SHIPPED_COMMANDS[name])
+    if words[:3] == ["python", "-m", "quadlib"]:  # the same program as `quadlib`
+        words = ["quadlib", *words[3:]]
+    assert words[0] == "quadlib", SHIPPED_COMMANDS[name]
+    build_parser().parse_args(words[1:])

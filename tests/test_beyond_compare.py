@@ -1,5 +1,7 @@
 """Baselines and budgets: CMA-ES and random search stay in bounds, budgets are exact, seeds fix runs."""
 
+import io
+
 import numpy as np
 import pytest
 
@@ -69,6 +71,17 @@ def test_random_search_draws_in_bounds_and_is_fixed_by_its_seed():
     assert all(BOUNDS.contains(g) for g in a)
 
 
+def test_cmaes_reports_the_fitness_it_was_told_not_its_loss():
+    es = CMAES(BOUNDS, seed=4)
+    genomes = es.ask()
+    fitness = toy_fitness(genomes)
+    fitness[0] = np.nan
+    record = es.tell(fitness)
+    best = int(np.nanargmax(fitness))
+    assert record["best_fitness"] == fitness[best] and record["best_genome"] == genomes[best].tolist()
+    assert record["nonfinite"] == 1 and es.best[1] == fitness[best]
+
+
 @pytest.mark.parametrize("method", ["ga", "cma-es", "random"])
 def test_a_run_evaluates_exactly_its_budget(method):
     run = run_budget(make_optimizer(method, seed=1), SPHERE, budget=47, stream=None)
@@ -87,8 +100,23 @@ def test_the_ga_counts_only_genomes_it_simulates():
 
 def test_the_best_so_far_curve_ends_at_the_best_fitness():
     run = run_budget(make_optimizer("cma-es", seed=1), SPHERE, budget=40, stream=None)
-    assert run.curve[-1] == run.best_fitness == run.fitness.max()
-    assert np.all(np.diff(run.curve) >= 0)
+    assert run.best_so_far[-1] == run.best_fitness == run.fitness.max()
+    assert np.all(np.diff(run.best_so_far) >= 0)
+
+
+def test_run_budget_keeps_its_saved_json_fields():
+    run = run_budget(make_optimizer("random", seed=1), SPHERE, budget=31, label="random", seed=1, stream=None)
+    assert set(run.to_dict()) == {"label", "seed", "evaluations", "batches", "elapsed_s", "best_fitness",
+                                  "best_genome", "fitness"}
+
+
+def test_run_budget_prints_the_engines_progress_line_every_so_many_evaluations():
+    stream = io.StringIO()
+    run_budget(make_optimizer("ga", seed=1), SPHERE, budget=30 + 28 * 4, label="ga", seed=1, stream=stream,
+               report_every=50)
+    lines = stream.getvalue().splitlines()
+    assert [line.split("  ")[0] for line in lines] == ["ga seed 1"] * 3  # after 58, 114 and 142 (the last)
+    assert all("/142 evals" in line and "evals/s" in line for line in lines)
 
 
 def test_compare_runs_every_method_with_every_seed_at_the_same_budget():

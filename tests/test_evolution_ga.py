@@ -37,12 +37,14 @@ def test_tell_sorts_the_population_best_first():
 
 def test_elites_pass_unchanged_and_are_not_asked_again():
     ga = run(GeneticAlgorithm(seed=2), 1)
-    elites = ga.population[:2].copy()
+    elites, elite_fitness = ga.population[:2].copy(), ga.fitness[:2].copy()
     asked = ga.ask()
     assert len(asked) == 28
-    assert not any(np.array_equal(asked[k], e) for k in range(2) for e in elites)
+    assert not any(np.array_equal(a, e) for a in asked for e in elites)
     ga.tell(SPHERE.evaluate(asked))
-    assert any(np.array_equal(ga.population[k], elites[0]) for k in range(30))
+    for elite, fitness in zip(elites, elite_fitness):  # every elite, with the fitness it had
+        kept = [k for k in range(30) if np.array_equal(ga.population[k], elite)]
+        assert kept and ga.fitness[kept[0]] == fitness
 
 
 def test_a_generation_is_elites_children_then_immigrants():
@@ -66,9 +68,21 @@ def test_best_fitness_never_decreases():
 def test_history_records_one_entry_per_generation():
     ga = run(GeneticAlgorithm(seed=5), 3)
     assert [r["generation"] for r in ga.history] == [0, 1, 2]
-    assert [r["evaluations"] for r in ga.history] == [30, 28, 28]
+    assert [r["evaluations"] for r in ga.history] == [30, 58, 86]  # cumulative: the elites are not simulated again
     assert ga.history[-1]["mean_fitness"] == pytest.approx(np.mean(ga.fitness))
     assert ga.history[-1]["best_genome"] == ga.population[0].tolist()
+
+
+def test_best_is_the_best_genome_so_far_with_the_fitness_it_was_told():
+    ga = run(GeneticAlgorithm(seed=4), 3)
+    genome, fitness = ga.best
+    assert fitness == ga.best_fitness == max(r["best_fitness"] for r in ga.history)
+    assert np.array_equal(genome, ga.best_genome) and SPHERE.evaluate([genome])[0] == fitness
+
+
+def test_best_without_elites_is_still_the_best_ever():
+    ga = run(GeneticAlgorithm(GAConfig(elites=0), seed=4), 4)
+    assert ga.best[1] == max(r["best_fitness"] for r in ga.history)
 
 
 def test_the_same_seed_gives_the_same_history():
@@ -139,17 +153,17 @@ def test_a_population_smaller_than_elites_plus_children_is_cut_to_size():
     cfg = GAConfig(population=5)  # 2 elites + 18 children do not fit
     assert (cfg.n_elites, cfg.n_children, cfg.n_immigrants) == (2, 3, 0)
     ga = run(GeneticAlgorithm(cfg, seed=14), 3)
-    assert len(ga.population) == 5 and [r["evaluations"] for r in ga.history] == [5, 3, 3]
+    assert len(ga.population) == 5 and [r["evaluations"] for r in ga.history] == [5, 8, 11]
 
 
 def test_a_population_of_one_is_all_elite():
     ga = run(GeneticAlgorithm(GAConfig(population=1), seed=15), 3)
-    assert [r["evaluations"] for r in ga.history] == [1, 0, 0]
+    assert [r["evaluations"] for r in ga.history] == [1, 1, 1]
 
 
 def test_a_population_of_two_with_no_elites_breeds_one_pair():
     ga = run(GeneticAlgorithm(GAConfig(population=2, elites=0), seed=16), 3)
-    assert len(ga.population) == 2 and [r["evaluations"] for r in ga.history] == [2, 2, 2]
+    assert len(ga.population) == 2 and [r["evaluations"] for r in ga.history] == [2, 4, 6]
 
 
 def test_zero_width_bounds_fix_every_gene():

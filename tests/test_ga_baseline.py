@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
-from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves, random_search,
-                                 summary)
+from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves,
+                                                    random_search, winners)
 
 SPHERE = WorldSpec("sphere")
 
@@ -41,13 +41,26 @@ def test_history_curves_count_cumulative_evaluations():
     assert history_curves(result.history)["evaluations"] == [30, 58, 86]
 
 
+def test_random_search_evaluates_exactly_its_budget_even_past_a_whole_batch():
+    with SerialEvaluator(SPHERE) as evaluator:
+        rs = random_search(evaluator, GAConfig.paper().bounds, 45, seed=2)
+    assert rs.evaluations == 45 and rs.genomes.shape == (45, 26)
+
+
+def test_compare_with_random_runs_the_gas_own_generations():
+    comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=3, seeds=[4], stream=None)
+    straight = evolve(SPHERE, GAConfig.paper(), generations=3, seed=4, stream=None)
+    assert comparison["runs"][0]["ga"]["best"] == [r["best_fitness"] for r in straight.history]
+    assert comparison["runs"][0]["ga"]["best_genome"] == straight.best_genome
+
+
 def test_compare_with_random_gives_random_search_the_gas_evaluations():
     comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=4, seeds=[1, 2], stream=None)
     for run in comparison["runs"]:
         assert run["random"]["evaluations"] == run["ga"]["evaluations"]
-    assert [row["evaluations"] for row in summary(comparison)] == [ga_evaluations(GAConfig.paper(), 4)] * 2
+    assert [row["evaluations"] for row in winners(comparison)] == [ga_evaluations(GAConfig.paper(), 4)] * 2
 
 
 def test_the_ga_beats_random_search_on_the_toy_sphere():
     comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=30, seeds=[1], stream=None)
-    assert summary(comparison)[0]["winner"] == "GA"
+    assert winners(comparison)[0]["winner"] == "GA"

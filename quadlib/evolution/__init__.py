@@ -1,12 +1,18 @@
-"""Evolution engine: the paper's GA with pluggable evaluators, checkpoints and progress.
+"""Evolution engine: optimisers behind one ask/tell interface, one driver loop, checkpoints and progress.
 
 - ``config``: ``GAConfig``, the GA's settings (defaults: the paper's driver).
 - ``operators``: selection, crossover, mutation, random genomes (plain functions).
-- ``ga``: ``GeneticAlgorithm``, the ask/tell core.
-- ``worlds``: ``WorldSpec``, which world evaluates a genome and how it is scored.
+- Optimisers, one file each, each with ``ask() -> (k, n_genes)``, ``tell(fitness) -> history row``,
+  ``best`` -> (genome, fitness), ``generation``, ``history``:
+  ``ga`` (``GeneticAlgorithm``, the paper's; also ``state_dict`` / ``from_state``),
+  ``cmaes`` (``CMAES``, the ``cma`` package), ``random_search`` (``RandomSearch``).
+- ``history``: the rows every optimiser records; ``best_so_far``.
+- ``driver``: ``drive(optimizer, evaluator, Limits(...))``, the one loop (generations, evaluations,
+  time or a target fitness: whichever comes first) -> ``Run``.
+- ``methods``: the optimisers by name; ``at_equal_evaluations`` compares them.
 - ``evaluators``: serial, process pool, any Executor, Dask.
-- ``checkpoint``: atomic JSON checkpoints; ``progress``: one line per generation.
-- ``run``: ``evolve``, the loop that ties them together.
+- ``checkpoint``: atomic JSON checkpoints; ``progress``: the one progress line.
+- ``run``: ``evolve``, the paper's GA with checkpoints and resume, through ``drive``.
 """
 
 from quadlib.evolution.config import ConfigError, GAConfig
@@ -14,9 +20,16 @@ from quadlib.evolution.checkpoint import CheckpointError
 from quadlib.evolution.evaluators import (DaskEvaluator, EvaluationError, Evaluator, ExecutorEvaluator, PoolEvaluator,
                          SerialEvaluator, WorkerDiedError, make_evaluator)
 from quadlib.evolution.ga import GeneticAlgorithm
-from quadlib.evolution.run import EvolutionResult, evolve, load_result
+from quadlib.evolution.cmaes import CMAES
+from quadlib.evolution.random_search import RandomSearch
+from quadlib.evolution.history import best_so_far, without_timing
+from quadlib.evolution.driver import Limits, Run, drive
+from quadlib.evolution.methods import METHODS, at_equal_evaluations, optimizer_for
+from quadlib.evolution.run import EvolutionResult, RunInterrupted, evolve, load_result
 from quadlib.worlds.spec import WORLDS, WorldError, WorldSpec
 
-__all__ = ["CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator", "EvolutionResult",
-           "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "PoolEvaluator", "SerialEvaluator", "WORLDS",
-           "WorkerDiedError", "WorldError", "WorldSpec", "evolve", "load_result", "make_evaluator"]
+__all__ = ["CMAES", "CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator",
+           "EvolutionResult", "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "Limits", "METHODS",
+           "PoolEvaluator", "RandomSearch", "Run", "RunInterrupted", "SerialEvaluator", "WORLDS", "WorkerDiedError",
+           "WorldError", "WorldSpec", "at_equal_evaluations", "best_so_far", "drive", "evolve", "load_result",
+           "make_evaluator", "optimizer_for", "without_timing"]

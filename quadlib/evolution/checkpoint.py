@@ -8,21 +8,31 @@ previous checkpoint whole.
 
 Floats are written with Python's ``repr``, so they come back bit for bit; a
 non-finite fitness is written as ``null`` (it ranks as the worst either way).
+
+``load_checkpoint`` refuses, with one line naming the file and the fault, a file
+that is missing, truncated, not JSON, not a checkpoint, or whose state does not
+fit together (population size, genes, fitness, RNG, history) -- before a run
+could overwrite it. Version 1 files (history counting evaluations per
+generation) are read and their history upgraded.
 """
 
 from __future__ import annotations
 
-import json
 import re
 from pathlib import Path
 
-from quadlib.errors import CheckpointError
-from quadlib.io import write_json_atomic  # noqa: F401  (re-exported for older imports)
+import numpy as np
+
+from quadlib.errors import CheckpointError, ResultError
+from quadlib.evolution.history import upgrade_history
+from quadlib.io import read_json, write_json_atomic
 from quadlib.gait import GENE_NAMES
 
 FORMAT = "quadlib.evolution.checkpoint"
-VERSION = 1
+VERSION = 2  # 2: history rows count evaluations cumulatively and record elapsed_s (1 is read and upgraded)
+READABLE = (1, 2)
 COMPARED = ("ga", "world", "seed")  # the settings a resume must match (not the number of generations)
+STATE_KEYS = ("generation", "population", "fitness", "rng", "history")
 
 
 def save_checkpoint(path, settings: dict, state: dict) -> None:
@@ -30,19 +40,68 @@ def save_checkpoint(path, settings: dict, state: dict) -> None:
 
 
 def load_checkpoint(path) -> dict:
-    """The checkpoint's ``{"settings": ..., "state": ...}``; raises CheckpointError naming the problem."""
+    """The checkpoint's ``{"settings": ..., "state": ...}``; raises a one-line CheckpointError naming the
+    file and what is wrong (missing, truncated, not JSON, not a checkpoint, a damaged state). Never writes."""
     path = Path(path)
+    if not path.exists():
+        raise CheckpointError(f"no checkpoint to resume from at {path}")
     try:
-        data = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise CheckpointError(f"no checkpoint to resume from at {path}") from None
-    except json.JSONDecodeError as exc:
-        raise CheckpointError(f"checkpoint {path} is not valid JSON: {exc}") from None
+        data = read_json(path, "checkpoint")
+    except ResultError as exc:
+        raise CheckpointError(f"cannot resume from checkpoint {exc} (truncated or damaged?)") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         raise CheckpointError(f"{path} is not a quadlib evolution checkpoint")
-    if data.get("version") != VERSION:
-        raise CheckpointError(f"checkpoint {path} has format version {data.get('version')}, expected {VERSION}")
+    if data.get("version") not in READABLE:
+        raise CheckpointError(f"checkpoint {path} has format version {data.get('version')!r}, "
+                              f"expected one of {', '.join(map(str, READABLE))}")
+    problem = state_problem(data.get("settings"), data.get("state"))
+    if problem:
+        raise CheckpointError(f"checkpoint {path} is damaged: {problem}")
+    if data["version"] == 1:
+        data["state"]["history"] = upgrade_history(data["state"]["history"])
     return data
+
+
+def state_problem(settings, state) -> str | None:
+    """What is wrong with a checkpoint's settings and GA state, in a few words; None if nothing."""
+    if not isinstance(settings, dict) or not isinstance(settings.get("ga"), dict):
+        return "its 'settings' are missing"
+    if not isinstance(state, dict):
+        return "its 'state' is missing"
+    missing = [k for k in STATE_KEYS if k not in state]
+    if missing:
+        return f"the state has no {', '.join(missing)}"
+    generation, population, fitness, history = (state[k] for k in ("generation", "population", "fitness",
+                                                                    "history"))
+    if isinstance(generation, bool) or not isinstance(generation, int) or generation < 0:
+        return f"generation is {generation!r}, not a whole number >= 0"
+    if not isinstance(history, list) or len(history) != generation:
+        return f"the history has {len(history) if isinstance(history, list) else 'no'} rows for {generation} generations"
+    if generation == 0:
+        return None if population is None else "a population before the first generation"
+    size = settings["ga"].get("population")
+    if not isinstance(population, list) or len(population) != size:
+        return f"the population has {len(population) if isinstance(population, list) else 'no'} genomes, " \
+               f"the settings say {size}"
+    if any(not isinstance(g, list) or len(g) != len(GENE_NAMES) for g in population):
+        return f"a genome of the population does not have {len(GENE_NAMES)} genes"
+    if any(not isinstance(v, (int, float)) or isinstance(v, bool) for g in population for v in g):
+        return "a gene of the population is not a number"
+    if not isinstance(fitness, list) or len(fitness) != size:
+        return f"the fitness has {len(fitness) if isinstance(fitness, list) else 'no'} values for {size} genomes"
+    if any(v is not None and (not isinstance(v, (int, float)) or isinstance(v, bool)) for v in fitness):
+        return "a fitness value is not a number (or null)"
+    return _rng_problem(state["rng"])
+
+
+def _rng_problem(rng) -> str | None:
+    if not isinstance(rng, dict) or not hasattr(np.random, str(rng.get("bit_generator"))):
+        return "the random generator's state is not one numpy knows"
+    try:
+        getattr(np.random, rng["bit_generator"])().state = rng
+    except (TypeError, ValueError, KeyError) as exc:
+        return f"the random generator's state cannot be restored ({exc})"
+    return None
 
 
 def _flatten(value, prefix: str = "") -> dict:

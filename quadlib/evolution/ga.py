@@ -6,7 +6,11 @@
     for _ in range(20):
         genomes = ga.ask()                 # the genomes that need a fitness
         ga.tell(evaluator.evaluate(genomes))
-    ga.best_genome, ga.best_fitness
+    ga.best                                # (genome, fitness): the best so far
+
+It has the interface of every optimiser here (``ask() -> (k, n_genes)``,
+``tell(fitness) -> history row``, ``best``, ``generation``, ``history``) and,
+for checkpoints, ``state_dict`` / ``from_state``.
 
 One generation (``ask`` after a ``tell``): the evaluated population, sorted best
 first, gives its ``elites`` unchanged -- with their fitness, so they are not
@@ -16,7 +20,8 @@ then random immigrants up to the population size. The first ``ask`` draws the
 whole population at random.
 
 NaN and inf fitness rank as the worst (kept as given in ``fitness``, counted in
-the history's ``nonfinite``); the history's best and mean use finite values only.
+the history's ``nonfinite``); the history's best and mean use finite values only
+(``quadlib.evolution.history``).
 """
 
 from __future__ import annotations
@@ -25,21 +30,8 @@ import numpy as np
 
 from quadlib.io import floats_from_json, json_float
 from quadlib.evolution.config import GAConfig
+from quadlib.evolution.history import best_in_history, evaluations_done, generation_record
 from quadlib.evolution.operators import random_genomes, ranking_key
-
-
-def generation_record(generation: int, fitness: np.ndarray, evaluations: int, best_genome) -> dict:
-    """One history entry (plain JSON): best, mean and worst over finite fitness."""
-    finite = fitness[np.isfinite(fitness)]
-    return {
-        "generation": generation,
-        "best_fitness": json_float(finite.max()) if finite.size else None,
-        "mean_fitness": json_float(finite.mean()) if finite.size else None,
-        "worst_fitness": json_float(finite.min()) if finite.size else None,
-        "evaluations": int(evaluations),
-        "nonfinite": int(fitness.size - finite.size),
-        "best_genome": [float(g) for g in best_genome],
-    }
 
 
 class GeneticAlgorithm:
@@ -47,7 +39,8 @@ class GeneticAlgorithm:
 
     Attributes after a ``tell``: ``population`` (n, 26) sorted best first,
     ``fitness`` (n,), ``generation`` (how many generations were evaluated),
-    ``history`` (one ``generation_record`` per generation).
+    ``history`` (one ``history.generation_record`` per generation; ``evaluations``
+    there is cumulative: the elites are not counted again).
     """
 
     def __init__(self, config: GAConfig | None = None, seed=None):
@@ -84,14 +77,24 @@ class GeneticAlgorithm:
         order = np.argsort(-ranking_key(full), kind="stable")
         self.population, self.fitness = genomes[order], full[order]
         self._pending = None
-        record = generation_record(self.generation, self.fitness, fitness.size, self.population[0])
+        record = generation_record(self.generation, self.fitness, evaluations_done(self.history) + fitness.size,
+                                   self.population[0])
         self.history.append(record)
         self.generation += 1
         return record
 
     # -- results ------------------------------------------------------------------------
     @property
+    def best(self) -> tuple[np.ndarray | None, float]:
+        """The best (genome, fitness) evaluated so far; (None, nan) while no fitness was finite.
+
+        With elites (the paper's 2) this is also ``best_genome``, ``best_fitness``.
+        """
+        return best_in_history(self.history)
+
+    @property
     def best_genome(self) -> np.ndarray:
+        """The first of the current population (sorted best first)."""
         self._require_evaluated()
         return self.population[0].copy()
 

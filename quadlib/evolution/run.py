@@ -1,4 +1,4 @@
-"""``evolve``: the GA, an evaluator, checkpoints and progress in one short loop.
+"""``evolve``: the paper's GA, an evaluator, checkpoints and progress, through the one driver loop.
 
 ::
 
@@ -8,9 +8,16 @@
     result.best_genome, result.history
 
 The history depends only on the settings and the seed, not on the evaluator:
-serial, a process pool and Dask give the same numbers. A checkpoint is written
-after every generation; ``resume=True`` continues it to the same result an
-uninterrupted run reaches, and refuses a checkpoint made with other settings.
+serial, a process pool and Dask give the same numbers (``history.without_timing``
+leaves out the wall times). A checkpoint is written after every generation;
+``resume=True`` continues it to the same result an uninterrupted run reaches,
+and refuses a checkpoint made with other settings, or one that is damaged,
+without touching it.
+
+Stopping: Ctrl-C (``KeyboardInterrupt``) comes out as ``RunInterrupted`` (still a
+``KeyboardInterrupt``) naming the checkpoint and the generations it holds: the last
+completed one, never half a generation. A worker that dies comes out as
+``WorkerDiedError`` naming the generation and the checkpoint left intact.
 """
 
 from __future__ import annotations
@@ -22,12 +29,39 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from quadlib.evolution.checkpoint import check_settings, load_checkpoint, save_checkpoint, write_json_atomic
+from quadlib.errors import CheckpointError, QuadlibError
+from quadlib.evolution.checkpoint import check_settings, load_checkpoint, save_checkpoint
 from quadlib.evolution.config import GAConfig
-from quadlib.evolution.evaluators import EvaluationError, Evaluator, make_evaluator
+from quadlib.evolution.driver import Limits, drive
+from quadlib.evolution.evaluators import Evaluator, make_evaluator
 from quadlib.evolution.ga import GeneticAlgorithm
-from quadlib.evolution.progress import Progress
+from quadlib.evolution.history import elapsed_before, upgrade_history
+from quadlib.io import read_json, write_json_atomic
 from quadlib.worlds.spec import WorldSpec
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """Ctrl-C during ``evolve``: ``generation`` was under way; ``checkpoint`` (or None) holds ``saved`` generations.
+
+    ``saved`` is read back from the file on disk (None when there is none).
+    """
+
+    def __init__(self, generation: int, checkpoint, saved: int | None):
+        self.generation, self.checkpoint, self.saved = generation, checkpoint, saved
+        where = ("no checkpoint" if checkpoint is None else
+                 f"no checkpoint was written yet ({checkpoint})" if not saved else
+                 f"the checkpoint {checkpoint} holds {saved} generations")
+        super().__init__(f"interrupted in generation {generation}; {where}")
+
+
+def _saved_generations(checkpoint) -> int | None:
+    """Generations in the checkpoint on disk (None if there is none, or it cannot be read)."""
+    if checkpoint is None or not Path(checkpoint).exists():
+        return None
+    try:
+        return int(load_checkpoint(checkpoint)["state"]["generation"])
+    except QuadlibError:
+        return None
 
 
 def run_settings(spec: WorldSpec, config: GAConfig, seed) -> dict:
@@ -45,7 +79,7 @@ class EvolutionResult:
     config: dict
     evaluations: int = 0  # simulated in this session (elites are not re-simulated)
     elapsed_s: float = 0.0  # wall time of this session, s
-    wall_s: list = field(default_factory=list)  # s since this session started, at the end of each generation
+    wall_s: list = field(default_factory=list)  # s since this session started, at the end of each of its generations
     extras: dict = field(default_factory=dict)  # e.g. "command", "evaluator"
 
     _FIELDS = ("history", "best_genome", "best_fitness", "config", "evaluations", "elapsed_s", "wall_s")
@@ -58,8 +92,10 @@ class EvolutionResult:
 
     @classmethod
     def load(cls, path) -> "EvolutionResult":
-        data = json.loads(Path(path).read_text())
+        """A saved result (a ``ResultError`` naming the file if it cannot be read); older histories are upgraded."""
+        data = read_json(path, "evolution result")
         known = {k: data.pop(k) for k in cls._FIELDS if k in data}
+        known["history"] = upgrade_history(known.get("history", []), known.get("wall_s"))
         return cls(**known, extras=data)
 
     @property
@@ -76,7 +112,10 @@ def _start(spec, config, seed, checkpoint, resume) -> GeneticAlgorithm:
     data = load_checkpoint(checkpoint)
     current = json.loads(json.dumps(run_settings(spec, config, seed)))  # as JSON has it: tuples become lists
     check_settings(checkpoint, data["settings"], current)
-    return GeneticAlgorithm.from_state(config, data["state"])
+    try:
+        return GeneticAlgorithm.from_state(config, data["state"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CheckpointError(f"checkpoint {checkpoint} is damaged: its state cannot be restored ({exc})") from None
 
 
 def _kept(checkpoint, ga: GeneticAlgorithm) -> str:
@@ -100,7 +139,8 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     evaluator: any ``Evaluator`` (left open); else one is made from ``workers`` /
         ``client`` (1: serial, more: a process pool, a Dask client: Dask) and closed.
     checkpoint: a JSON file written after every generation; ``resume`` continues it.
-    callback: ``callback(record, ga)`` after every generation (see ``progress``).
+    callback: ``callback(report, ga)`` after every generation (see ``progress``).
+    Ctrl-C raises ``RunInterrupted``; a dead worker ``WorkerDiedError`` (both name the checkpoint).
     stream: where the one-line-per-generation progress goes (None: silent).
     """
     if spec is None:
@@ -116,24 +156,16 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     seed = None if seed is None else int(seed)
     settings = run_settings(spec, config, seed)
     ga = _start(spec, config, seed, checkpoint, resume)
+    first, before = ga.generation, elapsed_before(ga.history)
+    save = None if checkpoint is None else (lambda opt: save_checkpoint(checkpoint, settings, opt.state_dict()))
     own = evaluator is None
     if own:
         evaluator = make_evaluator(spec, workers=workers, client=client)
-    progress = Progress(generations, stream=stream, callbacks=[callback])
-    evaluations, wall = 0, []
     try:
-        while ga.generation < generations:
-            progress.start_generation()
-            genomes = ga.ask()
-            try:
-                fitness = evaluator.evaluate(genomes)
-            except EvaluationError as exc:
-                raise type(exc)(f"generation {ga.generation} failed: {exc}{_kept(checkpoint, ga)}") from None
-            record = ga.tell(fitness)
-            evaluations += len(genomes)
-            if checkpoint is not None:
-                save_checkpoint(checkpoint, settings, ga.state_dict())
-            wall.append(round(progress.end_generation(record, ga)["elapsed_s"], 3))
+        run = drive(ga, evaluator, Limits(generations=generations), stream=stream, callback=callback,
+                    after_tell=save, failure_note=lambda opt: _kept(checkpoint, opt))
+    except KeyboardInterrupt:
+        raise RunInterrupted(ga.generation, checkpoint, _saved_generations(checkpoint)) from None
     finally:
         if own:
             evaluator.close()
@@ -142,7 +174,8 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
         history=ga.history, best_genome=[float(g) for g in ga.best_genome],
         best_fitness=best if math.isfinite(best) else None,
         config={**settings, "generations": generations, "frequency": config.frequency},
-        evaluations=evaluations, elapsed_s=progress.elapsed_s, wall_s=wall,
+        evaluations=run.evaluations, elapsed_s=run.elapsed_s,
+        wall_s=[round(r["elapsed_s"] - before, 3) for r in ga.history[first:]],
         extras={"evaluator": repr(evaluator)})
 
 

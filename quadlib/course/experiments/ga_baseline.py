@@ -1,16 +1,17 @@
 """The genetic algorithm against random search, at equal numbers of evaluations (notebook 03).
 
 Random search is the baseline any optimiser must beat: draw genomes uniformly in
-the GA's own bounds (``GeneBounds.sample``, the way the GA draws its first
-generation and its immigrants), simulate each once, keep the best. With the same
-seed it draws the same first 30 genomes as the GA's first generation, so both
-start from the same population; after that the GA breeds and random search keeps
-drawing.
+the GA's own bounds (``quadlib.evolution.RandomSearch``, the way the GA draws its
+first generation and its immigrants), simulate each once, keep the best. With the
+same seed it draws the same first 30 genomes as the GA's first generation, so
+both start from the same population; after that the GA breeds and random search
+keeps drawing.
 
 "Equal evaluations" counts simulations, not generations: the GA does not
 re-simulate its 2 elites, so its first generation costs 30 simulations and every
 later one 28 (``GAConfig().population - elites``). Random search gets exactly as
-many as the GA used.
+many as the GA used. Both run through the engine's ``at_equal_evaluations``, as
+the GA, CMA-ES and random search of ``beyond.compare`` do.
 
 Command line (writes the JSON that notebook 03 loads)::
 
@@ -25,71 +26,25 @@ import json
 import shlex
 import sys
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from quadlib.bounds import PAPER_FREQUENCY, GeneBounds
-from quadlib.evolution import GAConfig, WorldSpec, evolve, make_evaluator
-from quadlib.io import saved_json_text
+from quadlib.evolution import GAConfig, Limits, RandomSearch, Run, WorldSpec, drive, make_evaluator
+from quadlib.evolution.history import best_so_far  # noqa: F401  (one definition, re-exported here)
+from quadlib.evolution.methods import at_equal_evaluations
+from quadlib.io import json_float, saved_json_text
 
 
-class EvaluationRecord:
-    """Every genome evaluated, in order, and its fitness; the best of them.
-
-    A base for result records that hold ``genomes`` (evaluations, n_genes) and
-    ``fitness`` (evaluations,), NaN where a simulation blew up (it ranks worst).
-    """
-
-    genomes: np.ndarray
-    fitness: np.ndarray
-
-    @property
-    def evaluations(self) -> int:
-        return int(self.fitness.size)
-
-    @property
-    def best_so_far(self) -> np.ndarray:
-        """Best fitness after each evaluation (non-finite values count as -inf)."""
-        return best_so_far(self.fitness)
-
-    @property
-    def best_index(self) -> int:
-        return int(np.argmax(np.where(np.isfinite(self.fitness), self.fitness, -np.inf)))
-
-    @property
-    def best_fitness(self) -> float:
-        return float(self.fitness[self.best_index])
-
-    @property
-    def best_genome(self) -> np.ndarray:
-        return self.genomes[self.best_index].copy()
-
-
-@dataclass
-class RandomSearch(EvaluationRecord):
-    """What a random search did: every genome drawn, in order, and its fitness."""
-
-    genomes: np.ndarray  # (evaluations, 26)
-    fitness: np.ndarray  # (evaluations,) NaN where a simulation blew up
-
-
-def best_so_far(fitness) -> np.ndarray:
-    """Running maximum of a fitness sequence; NaN and inf count as -inf (as the GA ranks them)."""
-    fitness = np.asarray(fitness, dtype=float)
-    return np.maximum.accumulate(np.where(np.isfinite(fitness), fitness, -np.inf))
-
-
-def random_search(evaluator, bounds: GeneBounds, evaluations: int, seed) -> RandomSearch:
+def random_search(evaluator, bounds: GeneBounds, evaluations: int, seed) -> Run:
     """``evaluations`` genomes drawn uniformly in ``bounds`` from ``default_rng(seed)``, each evaluated once.
 
-    ``evaluator`` is any engine evaluator (``evaluate(genomes) -> fitness``).
+    ``evaluator`` is any engine evaluator (``evaluate(genomes) -> fitness``). The
+    ``Run`` has every genome and fitness in order, ``best_so_far``, ``best_fitness``, ``best_genome``.
     """
-    if isinstance(evaluations, bool) or int(evaluations) != evaluations or evaluations < 1:
-        raise ValueError(f"evaluations must be a whole number >= 1, got {evaluations!r}")
-    genomes = bounds.sample(np.random.default_rng(seed), int(evaluations))
-    return RandomSearch(genomes, np.asarray(evaluator.evaluate(genomes), dtype=float))
+    return drive(RandomSearch(bounds, seed=seed), evaluator, Limits(evaluations=evaluations), label="random",
+                 seed=seed, stream=None)
 
 
 def ga_evaluations(config: GAConfig, generations: int) -> int:
@@ -99,8 +54,7 @@ def ga_evaluations(config: GAConfig, generations: int) -> int:
 
 def history_curves(history) -> dict:
     """A GA history as curves against cumulative evaluations: evaluations, best, mean (lists)."""
-    evaluations = np.cumsum([r["evaluations"] for r in history]).tolist()
-    return {"evaluations": evaluations, "best": [r["best_fitness"] for r in history],
+    return {"evaluations": [r["evaluations"] for r in history], "best": [r["best_fitness"] for r in history],
             "mean": [r["mean_fitness"] for r in history]}
 
 
@@ -123,27 +77,25 @@ def compare_with_random(spec: WorldSpec, config: GAConfig, generations: int, see
     generation and random search's best-so-far and batch mean at the same
     evaluation counts, with both best genomes.
     """
-    runs, started = [], time.perf_counter()
+    started = time.perf_counter()
     with make_evaluator(spec, workers=workers) as evaluator:
-        for seed in seeds:
-            ga = evolve(spec, config, generations=generations, seed=seed, evaluator=evaluator, stream=None)
-            curves = history_curves(ga.history)
-            rs = random_search(evaluator, config.bounds, curves["evaluations"][-1], seed)
-            ends = curves["evaluations"]
-            runs.append({"seed": seed, "ga": {**curves, "best_fitness": ga.best_fitness,
-                                              "best_genome": ga.best_genome},
-                         "random": {"evaluations": ends, "best": [float(rs.best_so_far[e - 1]) for e in ends],
-                                    "mean": _batch_means(rs.fitness, ends), "best_fitness": rs.best_fitness,
-                                    "best_genome": rs.best_genome.tolist()}})
-            if stream is not None:
-                print(f"seed {seed}: GA {ga.best_fitness:.3f}, random search {rs.best_fitness:.3f} "
-                      f"after {ends[-1]} evaluations ({time.perf_counter() - started:.0f} s)", file=stream, flush=True)
+        runs = at_equal_evaluations(config, evaluator, ga_evaluations(config, generations), seeds,
+                                    ("ga", "random"), stream)
+    rows = []
+    for ga, rs in zip(runs[::2], runs[1::2]):
+        curves = history_curves(ga.history)
+        ends = curves["evaluations"]
+        rows.append({"seed": ga.seed, "ga": {**curves, "best_fitness": json_float(ga.best_fitness),
+                                             "best_genome": ga.best_genome.tolist()},
+                     "random": {"evaluations": ends, "best": [float(rs.best_so_far[e - 1]) for e in ends],
+                                "mean": _batch_means(rs.fitness, ends), "best_fitness": json_float(rs.best_fitness),
+                                "best_genome": rs.best_genome.tolist()}})
     return {"settings": {"world": spec.to_dict(), "ga": config.to_dict(), "generations": generations,
                          "seeds": list(seeds), "workers": workers},
-            "elapsed_s": round(time.perf_counter() - started, 1), "runs": runs}
+            "elapsed_s": round(time.perf_counter() - started, 1), "runs": rows}
 
 
-def summary(comparison: dict) -> list[dict]:
+def winners(comparison: dict) -> list[dict]:
     """One row per seed: the final best of the GA and of random search, and which won."""
     rows = []
     for run in comparison["runs"]:

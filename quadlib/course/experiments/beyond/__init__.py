@@ -6,7 +6,7 @@
 - ``robust``: fitness averaged over perturbed worlds (friction, masses); held-out tests.
 - ``fidelity``: solver iterations and time step against time and rank agreement.
 - ``stats``: ranks, Spearman's correlation, best-so-far curves and their spread.
-- ``budget``: any ask/tell optimiser for a fixed number of evaluations.
+- ``budget``: any ask/tell optimiser for a fixed number of evaluations (the engine's driver).
 - ``tasks``: evaluators for genomes that need their own worlds (process pools welcome).
 - ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
 - ``plots`` and ``report``: the notebook's figures and text tables.

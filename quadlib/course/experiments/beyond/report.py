@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from quadlib.course.experiments.beyond.budget import fitness_from_json
+from quadlib.io import floats_from_json as fitness_from_json
 from quadlib.course.experiments.beyond.plots import curves_by_label
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from quadlib.course.experiments.ga_baseline import best_so_far  # noqa: F401  (one definition, re-exported here)
+from quadlib.evolution.history import best_so_far  # noqa: F401  (one definition, re-exported here)
 
 
 def _as_vector(values, name: str) -> np.ndarray:

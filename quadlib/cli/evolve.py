@@ -162,6 +162,19 @@ def run(args) -> int:
         return _error(str(exc))
     except (EvaluationError, OSError) as exc:
         return _error(str(exc), EXIT_RUN_FAILED)
+    except KeyboardInterrupt:  # Ctrl-C: the checkpoint on disk is the last completed generation, never half of one
+        from quadlib.evolution.run import saved_generations
+        saved = saved_generations(args.checkpoint)
+        if args.checkpoint is None:
+            print("quadlib: interrupted; nothing was saved (give --checkpoint FILE to be able to resume)",
+                  file=sys.stderr)
+        elif not saved:
+            print(f"quadlib: interrupted before the first checkpoint; start again with: {command_line(args)}",
+                  file=sys.stderr)
+        else:
+            print(f"quadlib: interrupted; {args.checkpoint} holds {saved} of {args.generations} generations; "
+                  f"resume with: {command_line(args)} --resume", file=sys.stderr)
+        return 130  # 128 + SIGINT, as a shell reports an interrupted command
     finally:
         if client is not None:
             client.close()

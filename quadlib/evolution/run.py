@@ -54,7 +54,7 @@ class RunInterrupted(KeyboardInterrupt):
         super().__init__(f"interrupted in generation {generation}; {where}")
 
 
-def _saved_generations(checkpoint) -> int | None:
+def saved_generations(checkpoint) -> int | None:
     """Generations in the checkpoint on disk (None if there is none, or it cannot be read)."""
     if checkpoint is None or not Path(checkpoint).exists():
         return None
@@ -165,7 +165,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
         run = drive(ga, evaluator, Limits(generations=generations), stream=stream, callback=callback,
                     after_tell=save, failure_note=lambda opt: _kept(checkpoint, opt))
     except KeyboardInterrupt:
-        raise RunInterrupted(ga.generation, checkpoint, _saved_generations(checkpoint)) from None
+        raise RunInterrupted(ga.generation, checkpoint, saved_generations(checkpoint)) from None
     finally:
         if own:
             evaluator.close()

@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from quadlib.cli.main import main
+from quadlib.evolution import without_timing
 from quadlib.worlds import spec as worlds
 
 FAST = ["--population", "4", "--generations", "2", "--steps", "300", "--seed", "3"]
@@ -60,18 +61,18 @@ def test_the_mutation_can_be_swapped_and_is_recorded(tmp_path):
 
 def test_two_workers_write_the_serial_result(tmp_path):
     _, serial = evolve_cli(tmp_path, "--quiet")
-    history = json.loads(serial.read_text())["history"]
+    history = without_timing(json.loads(serial.read_text())["history"])
     _, pooled = evolve_cli(tmp_path, "--quiet", "--workers", "2")
-    assert json.loads(pooled.read_text())["history"] == history
+    assert without_timing(json.loads(pooled.read_text())["history"]) == history
 
 
 def test_resume_continues_the_checkpoint(tmp_path):
     ckpt = tmp_path / "run.ckpt.json"
     _, straight = evolve_cli(tmp_path, "--quiet", "--generations", "3")
-    history = json.loads(straight.read_text())["history"]
+    history = without_timing(json.loads(straight.read_text())["history"])
     evolve_cli(tmp_path, "--quiet", "--generations", "1", "--checkpoint", str(ckpt))
     status, resumed = evolve_cli(tmp_path, "--quiet", "--generations", "3", "--checkpoint", str(ckpt), "--resume")
-    assert status == 0 and json.loads(resumed.read_text())["history"] == history
+    assert status == 0 and without_timing(json.loads(resumed.read_text())["history"]) == history
 
 
 def test_a_resume_with_other_settings_exits_2_naming_the_difference(tmp_path, capsys):

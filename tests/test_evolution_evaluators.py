@@ -10,7 +10,7 @@ from distributed import Client, LocalCluster
 
 from quadlib.bounds import GeneBounds
 from quadlib.evolution import (DaskEvaluator, ExecutorEvaluator, GAConfig, GeneticAlgorithm, PoolEvaluator,
-                               SerialEvaluator, WorkerDiedError, WorldSpec, evolve)
+                               SerialEvaluator, WorkerDiedError, WorldSpec, evolve, without_timing)
 from quadlib.worlds.world3d import simulate
 
 STEPS = 400  # short runs: the behaviour, not the gait, is under test
@@ -28,7 +28,7 @@ def fresh_fitness(genome):
 
 
 def history(evaluator=None, **kwargs):
-    return evolve(SPEC, SMALL, generations=3, seed=11, evaluator=evaluator, stream=None, **kwargs).history
+    return without_timing(evolve(SPEC, SMALL, generations=3, seed=11, evaluator=evaluator, stream=None, **kwargs).history)
 
 
 @pytest.fixture(scope="module")
@@ -109,5 +109,6 @@ def test_the_2d_walker_plugs_into_the_same_engine():
     spec = WorldSpec("2d", steps=STEPS)
     serial = evolve(spec, SMALL, generations=2, seed=7, stream=None)
     with PoolEvaluator(spec, workers=2) as pool:
-        assert evolve(spec, SMALL, generations=2, seed=7, evaluator=pool, stream=None).history == serial.history
+        pooled = evolve(spec, SMALL, generations=2, seed=7, evaluator=pool, stream=None)
+        assert without_timing(pooled.history) == without_timing(serial.history)
     assert spec.score(World2D().final_position(serial.best_genome, steps=STEPS)) == serial.best_fitness

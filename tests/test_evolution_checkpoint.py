@@ -44,6 +44,7 @@ def test_a_resumed_history_keeps_counting_evaluations_and_time(tmp_path):
     assert [r["evaluations"] for r in resumed.history] == [30, 58, 86, 114]
     elapsed = [r["elapsed_s"] for r in resumed.history]
     assert elapsed == sorted(elapsed) and len(resumed.wall_s) == 2  # wall_s: this session's generations
+    assert resumed.evaluations == 114 and resumed.elapsed_s >= elapsed[-1]  # the whole run's, as in the rows
 
 
 def test_a_version_1_checkpoint_resumes_with_its_history_upgraded(tmp_path):

@@ -35,7 +35,7 @@ from quadlib.evolution.config import GAConfig
 from quadlib.evolution.driver import Limits, drive
 from quadlib.evolution.evaluators import Evaluator, make_evaluator
 from quadlib.evolution.ga import GeneticAlgorithm
-from quadlib.evolution.history import elapsed_before, upgrade_history
+from quadlib.evolution.history import elapsed_before, evaluations_done, upgrade_history
 from quadlib.io import read_json, write_json_atomic
 from quadlib.worlds.spec import WorldSpec
 
@@ -77,8 +77,8 @@ class EvolutionResult:
     best_genome: list
     best_fitness: float | None
     config: dict
-    evaluations: int = 0  # simulated in this session (elites are not re-simulated)
-    elapsed_s: float = 0.0  # wall time of this session, s
+    evaluations: int = 0  # simulated in the whole run, over every session (elites are not re-simulated)
+    elapsed_s: float = 0.0  # wall time of the whole run, over every session, s (as in the history's rows)
     wall_s: list = field(default_factory=list)  # s since this session started, at the end of each of its generations
     extras: dict = field(default_factory=dict)  # e.g. "command", "evaluator"
 
@@ -174,7 +174,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
         history=ga.history, best_genome=[float(g) for g in ga.best_genome],
         best_fitness=best if math.isfinite(best) else None,
         config={**settings, "generations": generations, "frequency": config.frequency},
-        evaluations=run.evaluations, elapsed_s=run.elapsed_s,
+        evaluations=evaluations_done(ga.history), elapsed_s=before + run.elapsed_s,
         wall_s=[round(r["elapsed_s"] - before, 3) for r in ga.history[first:]],
         extras={"evaluator": repr(evaluator)})
 

@@ -26,7 +26,7 @@ def test_the_callback_gets_every_generations_record():
     result = evolve(SPHERE, generations=4, seed=2, stream=None, callback=lambda record, ga: seen.append(record))
     assert [r["generation"] for r in seen] == [0, 1, 2, 3]
     assert [r["best_fitness"] for r in seen] == result.best_curve
-    assert all({"evals_per_s", "eta_s", "elapsed_s", "best_so_far"} <= set(r) for r in seen)
+    assert all({"evals_per_s", "eta_s", "elapsed_s", "run_best_fitness"} <= set(r) for r in seen)
     assert seen[-1]["eta_s"] == 0
 
 

@@ -178,7 +178,7 @@ def drive(optimizer, evaluator, limits: Limits, *, label: str = "", seed=None, s
         if after_tell is not None:
             after_tell(optimizer)
         stopped_by = reason()
-        progress.end_generation(record, optimizer, best_so_far=json_float(optimizer.best[1]),
+        progress.end_generation(record, optimizer, run_best_fitness=json_float(optimizer.best[1]),
                                 last=stopped_by is not None)
     n_genes = genome_log[0].shape[1] if genome_log else 0
     return Run(label, seed, np.concatenate(fitness_log) if fitness_log else np.empty(0),

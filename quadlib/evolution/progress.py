@@ -15,7 +15,7 @@ starts its lines with it.
 wall time of a generation so far in this session, the evaluations left at this
 session's speed, the time left. A callback is called after each generation as
 ``callback(report, optimizer)``: ``report`` is the history row (plain dict) plus
-``best_so_far``, ``evals_per_s`` and ``eta_s``.
+``run_best_fitness`` (the best fitness of the run so far), ``evals_per_s`` and ``eta_s``.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ def format_line(report: dict, generations: int | None = None, evaluations: int |
     done = f" ({g + 1:>{width}}/{generations})" if generations else ""
     evals = f"{report['evaluations']}" + (f"/{evaluations}" if evaluations else "")
     nonfinite = f"  {report['nonfinite']} non-finite" if report.get("nonfinite") else ""
-    best = report.get("best_so_far", report["best_fitness"])
+    best = report.get("run_best_fitness", report["best_fitness"])
     rate = report.get("evals_per_s")
     return (f"{label + '  ' if label else ''}gen {g:>{width}}{done}  best {_fmt(best)}  "
             f"mean {_fmt(report['mean_fitness'])}  {evals} evals  "
@@ -99,13 +99,13 @@ class Progress:
             estimates.append(max(limits.time_s - self.elapsed_s, 0.0))
         return min(estimates) if estimates else None
 
-    def end_generation(self, record: dict, optimizer, best_so_far=None, last: bool = False) -> dict:
+    def end_generation(self, record: dict, optimizer, run_best_fitness=None, last: bool = False) -> dict:
         """Report a told generation; returns the report (the row plus speed, ETA and best so far)."""
         seconds = time.perf_counter() - self._generation_started
         self._generations += 1
         new = record["evaluations"] - self._generation_evaluations
         self._generation_evaluations = record["evaluations"]
-        report = dict(record, best_so_far=best_so_far, evals_per_s=new / seconds if seconds > 0 else None)
+        report = dict(record, run_best_fitness=run_best_fitness, evals_per_s=new / seconds if seconds > 0 else None)
         report["eta_s"] = 0.0 if last else self.eta_s(record)
         if self.stream is not None and (self.every is None or last or record["evaluations"] >= self._next_line):
             print(format_line(report, self.limits.generations, self.limits.evaluations, self.label),

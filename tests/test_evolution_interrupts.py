@@ -6,7 +6,6 @@ import subprocess
 import sys
 import time
 
-import numpy as np
 import pytest
 
 from quadlib.evolution import (GAConfig, PoolEvaluator, RunInterrupted, SerialEvaluator, WorkerDiedError, WorldSpec,
@@ -78,7 +77,7 @@ def test_a_killed_worker_names_the_generation_and_leaves_a_checkpoint_that_resum
     path = tmp_path / "run.ckpt.json"
     with PoolEvaluator(crash, workers=1) as pool, pytest.raises(WorkerDiedError) as failure:
         evolve(crash, SMALL, generations=3, seed=5, evaluator=pool, checkpoint=path, stream=None)
-    assert f"generation 1 failed: a worker process died" in str(failure.value)
+    assert "generation 1 failed: a worker process died" in str(failure.value)
     assert f"the last checkpoint ({path}, 1 generations) is intact" in str(failure.value)
     assert load_checkpoint(path)["state"]["generation"] == 1
     with PoolEvaluator(crash, workers=1) as fresh:  # a new worker: 4 evaluations finish generation 1

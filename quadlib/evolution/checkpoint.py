@@ -76,7 +76,8 @@ def state_problem(settings, state) -> str | None:
     if isinstance(generation, bool) or not isinstance(generation, int) or generation < 0:
         return f"generation is {generation!r}, not a whole number >= 0"
     if not isinstance(history, list) or len(history) != generation:
-        return f"the history has {len(history) if isinstance(history, list) else 'no'} rows for {generation} generations"
+        rows = len(history) if isinstance(history, list) else "no"
+        return f"the history has {rows} rows for {generation} generations"
     if generation == 0:
         return None if population is None else "a population before the first generation"
     size = settings["ga"].get("population")

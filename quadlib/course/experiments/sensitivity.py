@@ -204,6 +204,22 @@ def format_summary(rows) -> str:
     return "\n".join(lines)
 
 
+def findings(rows) -> list[str]:
+    """One line per gait from ``summarise``'s rows: how often the name held, how far the distance's
+    10th-90th percentiles strayed from the unperturbed run (m and share), and the median fitness against it."""
+    lines = []
+    for gait in dict.fromkeys(r["gait"] for r in rows):
+        mine = [r for r in rows if r["gait"] == gait]
+        ref_d, ref_f = mine[0]["reference_distance"], mine[0]["reference_fitness"]
+        stray = max(max(abs(r["p10"] - ref_d), abs(r["p90"] - ref_d)) for r in mine)
+        same, medians = [r["same_name"] for r in mine], [r["fitness_median"] for r in mine]
+        lines.append(f"{gait}: same name in {min(same):.0%} to {max(same):.0%} of runs; distance p10..p90 within "
+                     f"{stray:.2f} m of the unperturbed {ref_d:.2f} m ({stray / ref_d:.0%}); median |x| - |y| "
+                     f"{min(medians):.2f} to {max(medians):.2f} m against the unperturbed {ref_f:.2f} m, below it in "
+                     f"{sum(m < ref_f for m in medians)} of {len(mine)} rows")
+    return lines
+
+
 def load_results(path=None) -> dict:
     """The committed sweep (data/results/paper_sensitivity.json), or a file written by ``main``."""
     if path is None:

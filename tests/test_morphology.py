@@ -20,7 +20,7 @@ def test_paper_body_has_the_paper_masses():
 
 
 def test_urdf_link_order_is_the_originals_fr_fl_hr_hl():
-    links = [l.get("name") for l in ET.fromstring(PAPER_BODY.to_urdf()).findall("link")]
+    links = [link.get("name") for link in ET.fromstring(PAPER_BODY.to_urdf()).findall("link")]
     assert links == ["torso"] + list(URDF_LINKS)
     assert URDF_LINKS[0] == "RF-prox" and URDF_LINKS[-1] == "LH-dist"
 
@@ -55,7 +55,7 @@ def test_paper_links_have_no_inertial_origin_so_masses_sit_at_joint_frames():
 
 def test_paper_distal_capsule_hangs_0_08_below_the_knee():
     root = ET.fromstring(PAPER_BODY.to_urdf())
-    dist = next(l for l in root.findall("link") if l.get("name") == "LF-dist")
+    dist = next(link for link in root.findall("link") if link.get("name") == "LF-dist")
     assert dist.find("collision/origin").get("xyz") == "0.0 0.0 -0.08"
 
 
@@ -79,7 +79,7 @@ def test_all_joints_are_continuous_about_y():
 def test_urdf_numbers_are_written_as_the_original_wrote_them():
     """str() of the computed float: the last digit of -0.10500000000000001 changes every trajectory."""
     root = ET.fromstring(PAPER_BODY.to_urdf())
-    prox = next(l for l in root.findall("link") if l.get("name") == "LH-prox")
+    prox = next(link for link in root.findall("link") if link.get("name") == "LH-prox")
     assert prox.find("collision/origin").get("xyz") == "-0.13 0.08 -0.10500000000000001"
 
 

@@ -24,4 +24,4 @@ from quadlib.bounds import GeneBounds
 
 __all__ = ["GENE_NAMES", "JOINT_NAMES", "N_GENES", "PAPER_GAITS", "Gait", "GaitError", "GeneBounds",
            "gait_names", "load_gait"]
-__version__ = "0.1.0"
+__version__ = "0.1.0"  # the one version source: pyproject.toml reads it (dynamic version)

@@ -51,8 +51,9 @@ def wheel(tmp_path_factory) -> zipfile.ZipFile:
     shutil.copytree(ROOT, tree, symlinks=True, ignore=shutil.ignore_patterns(
         ".git", "build", "dist", "*.egg-info", "__pycache__", ".*_cache", ".ipynb_checkpoints", "out"))
     out = tmp_path_factory.mktemp("wheel")
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
-                    "--no-index", str(tree), "-w", str(out)], check=True, capture_output=True, timeout=600)
+    build = subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps", "--no-build-isolation",
+                            "--no-index", str(tree), "-w", str(out)], capture_output=True, text=True, timeout=600)
+    assert build.returncode == 0, "the wheel did not build (setuptools pinned in environment.txt?):\n" + build.stderr
     (path,) = out.glob("quadlib-*.whl")
     return zipfile.ZipFile(path)
 

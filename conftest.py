@@ -29,7 +29,9 @@ LONG_TESTS = {("test_beyond_cli", "test_the_result_records_the_exact_command"),
               ("test_evolution_operators", "test_first_parents_are_drawn_proportionally_to_the_weights"),
               ("test_world3d", "test_restored_world_equals_a_fresh_world_whatever_ran_before"),
               ("test_sensitivity", "test_a_run_reports_distance_fitness_and_name"),
-              ("test_evolution_evaluators", "test_an_elites_carried_fitness_equals_its_re_simulation")}
+              ("test_evolution_evaluators", "test_an_elites_carried_fitness_equals_its_re_simulation"),
+              ("test_beyond_compare", "test_cmaes_candidates_stay_inside_the_bounds_while_it_climbs_to_the_edge"),
+              ("test_beyond_fidelity", "test_agreement_is_one_for_the_reference_and_measured_for_the_rest")}
 
 
 def _source(obj) -> str:

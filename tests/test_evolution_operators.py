@@ -1,4 +1,4 @@
-"""The paper's genetic operators (REFERENCE-MODEL.md, "Genetic algorithm")."""
+"""The paper's genetic operators (docs/reference-model.md, "Genetic algorithm (the driver)")."""
 
 import numpy as np
 import pytest

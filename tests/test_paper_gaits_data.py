@@ -22,7 +22,7 @@ def test_each_gait_records_frequency_fitness_and_notes(name):
     assert "fitness" in info and info["notes"] and info["source"]
 
 
-@pytest.mark.skipif(not SHARED.exists(), reason="the paper's folder is not beside this checkout")
+@pytest.mark.skipif(not SHARED.exists(), reason="a maintainers' check against the paper's source folder, which is not part of the course; in a student's checkout the bit-for-bit table of tests/test_paper_claims.py pins every gene instead")
 @pytest.mark.parametrize("name", PAPER_GAITS)
 def test_gaits_equal_the_full_precision_source_bit_for_bit(name):
     source = json.loads(SHARED.read_text())[name]

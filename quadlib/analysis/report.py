@@ -96,7 +96,7 @@ BOOGIE_MIN_PITCH = 10.0  # deg of torso pitch range: "visibly rocks" (our choice
 
 
 def paper_claims(analyses: dict, rollouts: dict) -> list[dict]:
-    """The paper's claims about its gaits (REFERENCE-MODEL.md), each with ``holds`` and the measured evidence.
+    """The paper's claims about its gaits (docs/paper.md, "The four gaits and what the paper claims"), each with ``holds`` and the measured evidence.
 
     ``analyses`` and ``rollouts`` are keyed by gait name (boogie, pacing, trot,
     speed_boat); a claim whose gait is missing is left out. Thresholds: the Boogie

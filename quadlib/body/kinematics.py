@@ -1,6 +1,6 @@
 """Forward kinematics: where the body's joints, masses and feet are for given joint angles.
 
-The chain of each leg mirrors ``Morphology.to_urdf`` link by link (REFERENCE-MODEL.md):
+The chain of each leg mirrors ``Morphology.to_urdf`` link by link (docs/reference-model.md, "The three quirks"):
 
 - ``"paper"``: the hip joint's origin is the torso's centre; the proximal capsule
   hangs at the leg's corner by its collision offset; the knee joint's origin is

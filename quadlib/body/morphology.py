@@ -2,7 +2,7 @@
 
 Two hip modes:
 
-- ``"paper"``: the original simulator's body, quirks and all (REFERENCE-MODEL.md):
+- ``"paper"``: the original simulator's body, quirks and all (docs/reference-model.md, "The three quirks"):
   every hip joint sits at the torso's centre, the proximal capsule is placed by
   its collision origin (so a hip swings its leg on an arc about the torso's
   centre line), the knee sits at the centre of the proximal capsule, and every
@@ -234,7 +234,7 @@ def _xyz(v) -> str:
 PAPER_BODY = Morphology()
 CONVENTIONAL_BODY = Morphology(hip_mode="conventional")
 
-# For each URDF joint index, the paper-order joint it plays (REFERENCE-MODEL.md):
+# For each URDF joint index, the paper-order joint it plays (docs/reference-model.md, "Joint order and mapping"):
 # j0 <- RF-prox (6), j1 <- RF-dist (7), j2 <- LF-prox (2), j3 <- LF-dist (3),
 # j4 <- RH-prox (4), j5 <- RH-dist (5), j6 <- LH-prox (0), j7 <- LH-dist (1).
 def _paper_index_of_urdf_joints() -> tuple[int, ...]:

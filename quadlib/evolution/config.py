@@ -1,6 +1,6 @@
 """The GA's settings: one plain object whose defaults are the paper's driver.
 
-``GAConfig()`` is the paper's GA (REFERENCE-MODEL.md, "Genetic algorithm"):
+``GAConfig()`` is the paper's GA (docs/reference-model.md, "Genetic algorithm (the driver)"):
 population 30, the 2 best kept, 9 pairs of parents making 18 children, a 1%
 point mutation per child, the rest (10) random immigrants, genes drawn in the
 paper's bounds with the frequency fixed at 0.12 rad/step.

@@ -4,7 +4,7 @@ Every function takes the ``numpy.random.Generator`` it draws from as its first
 argument and draws a fixed number of values per call in a fixed order, so a seed
 fixes the whole run. Genomes are float arrays of the 26 genes (``quadlib.gait``).
 
-What comes from where (REFERENCE-MODEL.md, "Genetic algorithm"):
+What comes from where (docs/reference-model.md, "Genetic algorithm (the driver)"):
 
 - ``random_genomes``: the driver's random individuals, uniform in the bounds.
 - ``selection_weights`` / ``select_parents``: two distinct parents drawn with

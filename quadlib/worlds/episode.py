@@ -1,6 +1,6 @@
 """An episode's constants, once: every world, experiment and sweep imports them from here.
 
-Where each number comes from (the paper's code, ``REFERENCE-MODEL.md``):
+Where each number comes from (the paper's code, docs/reference-model.md):
 
 - ``TIME_STEP``: 1/240 s, pybullet's default step (the paper never sets it);
   ``quadlib.gait.STEPS_PER_SECOND`` (240) is the same number seen from the gait.

@@ -11,7 +11,7 @@ Gaits
     The same 26-number gait as in 3D, unchanged: a paper gait, an evolved 3D
     genome, or a gait evolved here can be replayed in the other world. The
     servos take minus the gait's targets (pymunk angle = -pybullet angle,
-    REFERENCE-MODEL.md), so a gait walks the same way in both worlds.
+    docs/reference-model.md, "The 2D side view: sign convention"), so a gait walks the same way in both worlds.
 
 Control
     One servo per joint with pybullet's ``POSITION_CONTROL`` law and default

@@ -32,7 +32,8 @@ Exactness
     With the original's URDF number strings (``morphology._f``), its target
     arithmetic (``Gait.targets``) and an empty world per run, the paper's four
     gaits end at the original simulator's own final positions, equal floats
-    (``quadlib.data.reference_positions``, tested).
+    (``data/reference_positions.json``; docs/reference-model.md, "Bit for bit";
+    tested in tests/test_paper_claims.py).
 """
 
 from __future__ import annotations

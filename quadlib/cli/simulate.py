@@ -19,9 +19,10 @@ from quadlib.cli.args import CliError, out_folder, steps as steps_type
 from quadlib.errors import GaitError, ResultError
 from quadlib.gait import (PAPER_GAITS, Gait, check_simulatable, gait_from_data, is_gait_name, load_gait,
                           resolve_gait)
-from quadlib.io import read_json
+from quadlib.io import read_json, write_json_atomic
 from quadlib.rollout import format_table
 from quadlib.worlds.spec import DEFAULT_STEPS, WorldSpec
+from quadlib.worlds.world3d import original_final_positions
 
 REPLAYABLE_WORLDS = ("3d", "2d")
 GIF_FRAME_EVERY = 25  # steps between GIF frames (9.6 frames per simulated second)
@@ -177,11 +178,31 @@ def cmd_reproduce(args) -> int:
         if not args.no_gif:
             write_gif(rollouts[name], out / f"{name}.gif")
     results = {name: r.summary() for name, r in rollouts.items()}
-    (out / "paper_gaits.json").write_text(json.dumps(results, indent=2) + "\n")
+    write_json_atomic(out / "paper_gaits.json", results, indent=2)
     print(format_table(rollouts))
-    print(f"\nwrote {out / 'paper_gaits.json'}"
+    status = 0
+    if spec.steps == DEFAULT_STEPS:
+        print(_against_the_original(rollouts))
+        status = 0 if _matches_the_original(rollouts) else 1
+    print(f"wrote {out / 'paper_gaits.json'}"
           + ("" if args.no_gif else f" and {len(rollouts)} GIFs") + f" in {time.perf_counter() - started:.1f} s")
-    return 0
+    return status
+
+
+def _matches_the_original(rollouts) -> bool:
+    reference = original_final_positions()
+    return all([float(v) for v in r.final_position] == reference[name] for name, r in rollouts.items())
+
+
+def _against_the_original(rollouts) -> str:
+    """One line: do the final positions equal the original simulator's own (equal floats)?"""
+    reference = original_final_positions()
+    differ = [name for name, r in rollouts.items() if [float(v) for v in r.final_position] != reference[name]]
+    if not differ:
+        return (f"\nall {len(rollouts)} final positions equal the original simulator's own, bit for bit "
+                "(data/reference_positions.json)")
+    return ("\nDIFFERENT from the original simulator's final positions: " + ", ".join(differ)
+            + " (data/reference_positions.json): this installation does not reproduce the paper's runs")
 
 
 def write_gif(rollout, path: Path) -> None:

@@ -38,6 +38,7 @@ Exactness
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
 from dataclasses import dataclass
@@ -49,6 +50,7 @@ from quadlib.worlds._silence import silenced
 from quadlib.worlds.episode import EPISODE_STEPS, GRAVITY, SETTLE_STEPS, TIME_STEP
 from quadlib.gait import Gait, GaitError, N_JOINTS, as_gait
 from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, Morphology, URDF_LEG_ORDER
+from quadlib.io import shipped
 from quadlib.rollout import Rollout
 
 SPAWN_POSITION = (0.0, 0.0, 0.5)  # m
@@ -280,3 +282,13 @@ def simulate(gait, steps: int = EPISODE_STEPS, morphology: Morphology = PAPER_BO
     """Build a world, run one gait, close the world. See ``World3D.rollout``."""
     with World3D(morphology, physics=physics) as world:
         return world.rollout(gait, steps=steps, **rollout_options)
+
+
+def original_final_positions() -> dict[str, list[float]]:
+    """The original simulator's own final (x, y, z), m, of the paper's four gaits after 2500 steps.
+
+    Measured by running the author's code headless on this stack (``data/reference_positions.json``;
+    docs/reference-model.md, "Bit for bit"). ``World3D`` ends at exactly these floats.
+    """
+    data = json.loads(shipped("", "reference_positions.json").read_text())
+    return {name: list(entry["final_position"]) for name, entry in data["gaits"].items()}

@@ -14,6 +14,7 @@ averages (default 3).
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing
 import os
 import sys
@@ -51,17 +52,17 @@ def _init_seed_worker(lock):
 
 
 def seed_style_fitness(genome) -> float:
-    """One evaluation as the original did it: a new client, the URDF written to one shared file under a
-    lock, 200 settle steps, then 8 ``setJointMotorControl2`` calls per step.
+    """One evaluation exactly as the original did it: a new client, the URDF written to one shared file
+    under a lock, 200 settle steps, then 8 ``setJointMotorControl2`` calls per step.
 
-    One deviation, so that the fitness is identical to quadlib's: deterministicOverlappingPairs=1 is set
-    (the original did not set it; without it the trajectories differ, see quadlib.worlds.world3d).
+    The original's arithmetic too (radians = degrees * math.pi / 180.0, then
+    math.sin(t * frequency + phase) * amplitude + offset, per joint and step) and its URDF text
+    (``PAPER_BODY.to_urdf()``), and no engine parameter set: its fitness equals quadlib's bit for bit.
     """
     gait = Gait(genome)
     with silenced():
         client = p.connect(p.DIRECT)
     try:
-        p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=client)
         p.setGravity(0, 0, -10, physicsClientId=client)
         plane = p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client)
         p.createMultiBody(0, plane, physicsClientId=client)
@@ -70,14 +71,15 @@ def seed_style_fitness(genome) -> float:
                 handle.write(PAPER_BODY.to_urdf())
             with silenced():
                 body = p.loadURDF(_URDF_PATH, SPAWN_POSITION, physicsClientId=client)
-        amp, off, ph = np.radians(gait.triplets).T
+        triplets = [[float(v) * math.pi / 180.0 for v in row] for row in gait.triplets]
+        frequency, force = float(gait.frequency), float(gait.force)
         for i in range(EPISODE_STEPS):
             if i >= SETTLE_STEPS:
                 t = i - SETTLE_STEPS
                 for j in range(8):
-                    k = PAPER_INDEX_OF_URDF_JOINT[j]
-                    target = off[k] + amp[k] * np.sin(gait.frequency * t + ph[k])
-                    p.setJointMotorControl2(body, j, p.POSITION_CONTROL, targetPosition=target, force=gait.force,
+                    amp, off, ph = triplets[PAPER_INDEX_OF_URDF_JOINT[j]]
+                    target = math.sin(t * frequency + ph) * amp + off
+                    p.setJointMotorControl2(body, j, p.POSITION_CONTROL, targetPosition=target, force=force,
                                             physicsClientId=client)
             p.stepSimulation(physicsClientId=client)
         x, y, _ = p.getBasePositionAndOrientation(body, physicsClientId=client)[0]
@@ -95,62 +97,84 @@ def seed_style_generation(batch, workers: int) -> np.ndarray:
 
 
 # -- the benchmarks ---------------------------------------------------------------------------
+def _timed(run):
+    started = time.perf_counter()
+    out = run()
+    return out, time.perf_counter() - started
+
+
 def bench_throughput(generations: int, workers: int = 2) -> dict:
+    """Generations of both loops taking turns (seed-style first, then the pool); medians of s per generation.
+
+    The pool is made inside its first generation's timing (process start-up and world building counted
+    there); ``speedup_total`` compares the sums, start-up included, as a run of that length would pay it.
+    """
     batch = genomes()
-    started = time.perf_counter()
-    for _ in range(generations):
-        seed_fit = seed_style_generation(batch, workers)
-    seed_s = (time.perf_counter() - started) / generations
-    started = time.perf_counter()
-    with PoolEvaluator(SPEC, workers=workers) as pool:  # built once per run; its start-up is counted
+    seed_s, pool_s, pool = [], [], None
+    try:
         for _ in range(generations):
+            seed_fit, s = _timed(lambda: seed_style_generation(batch, workers))
+            started = time.perf_counter()
+            pool = pool or PoolEvaluator(SPEC, workers=workers)
             pool_fit = pool.evaluate(batch)
-    pool_s = (time.perf_counter() - started) / generations
-    return {"seed_style_s_per_generation": seed_s, "pool_s_per_generation": pool_s,
-            "speedup": seed_s / pool_s, "identical_fitness": bool(np.array_equal(seed_fit, pool_fit))}
+            seed_s.append(s)
+            pool_s.append(time.perf_counter() - started)
+    finally:
+        if pool is not None:
+            pool.close()
+    identical = bool(np.array_equal(seed_fit, pool_fit))
+    assert identical, "the original-style loop and the pool evaluator disagree"
+    seed_med, pool_med = float(np.median(seed_s)), float(np.median(pool_s))
+    return {"seed_style_s_per_generation": seed_med, "pool_s_per_generation": pool_med,
+            "pool_first_generation_s": pool_s[0], "speedup": seed_med / pool_med,
+            "speedup_total": sum(seed_s) / sum(pool_s), "identical_fitness": identical}
 
 
 def bench_step_share(generations: int) -> dict:
+    """CPU time inside ``stepSimulation`` (settle and control steps) over all of ``fitness_of``'s, one process.
+
+    CPU time of the process (``time.process_time``), not wall time: waiting for a core is no one's share.
+    """
     batch = genomes()
-    cached_world(SPEC)  # built (and settled) once, as in every worker
+    cached_world(SPEC)  # the client is made once per process, as in every worker (each run resets it)
     inside = [0.0]
-    real_step = p.stepSimulation
+    real_step, clock = p.stepSimulation, time.process_time
 
     def timed_step(*args, **kwargs):
-        t0 = time.perf_counter()
+        t0 = clock()
         out = real_step(*args, **kwargs)
-        inside[0] += time.perf_counter() - t0
+        inside[0] += clock() - t0
         return out
 
     p.stepSimulation = timed_step
     try:
-        started = time.perf_counter()
+        started = clock()
         for _ in range(generations):
             for g in batch:
                 fitness_of(SPEC, g)
-        total = time.perf_counter() - started
+        total = clock() - started
     finally:
         p.stepSimulation = real_step
-    return {"evaluations": generations * len(batch), "total_s": total, "step_s": inside[0],
+    return {"evaluations": generations * len(batch), "total_cpu_s": total, "step_cpu_s": inside[0],
             "share": inside[0] / total}
 
 
 def bench_speedup(generations: int, workers: int = 2) -> dict:
+    """Serial and warm-pool generations taking turns; medians of s per generation."""
     batch = genomes()
     serial = SerialEvaluator(SPEC)
-    serial.evaluate(batch[:1])  # build the world outside the timing, as the pool does below
-    started = time.perf_counter()
-    for _ in range(generations):
-        serial_fit = serial.evaluate(batch)
-    serial_s = (time.perf_counter() - started) / generations
+    serial.evaluate(batch[:1])  # the client made outside the timing, as the pool's below
+    serial_s, pool_s = [], []
     with PoolEvaluator(SPEC, workers=workers) as pool:
-        pool.evaluate(batch[:workers * 2])  # warm: workers started, worlds built
-        started = time.perf_counter()
+        pool.evaluate(batch[:workers * 2])  # warm: workers started, clients made
         for _ in range(generations):
-            pool_fit = pool.evaluate(batch)
-        pool_s = (time.perf_counter() - started) / generations
-    return {"serial_s_per_generation": serial_s, "pool_s_per_generation": pool_s, "speedup": serial_s / pool_s,
-            "identical_fitness": bool(np.array_equal(serial_fit, pool_fit))}
+            serial_fit, s = _timed(lambda: serial.evaluate(batch))
+            pool_fit, q = _timed(lambda: pool.evaluate(batch))
+            serial_s.append(s)
+            pool_s.append(q)
+    serial_med, pool_med = float(np.median(serial_s)), float(np.median(pool_s))
+    return {"serial_s_per_generation": serial_med, "pool_s_per_generation": pool_med,
+            "speedup": serial_med / pool_med, "identical_fitness": bool(np.array_equal(serial_fit, pool_fit))}
 
 
 def _rss_mb() -> float:
@@ -162,15 +186,19 @@ def _rss_mb() -> float:
 
 
 def bench_memory(evaluations: int = 1000, warm: int = 30) -> dict:
+    """RSS after ``warm`` evaluations and after ``evaluations`` in all, one world (reset every run)."""
     batch = GeneBounds.paper(0.12).sample(np.random.default_rng(1), evaluations)
     for g in batch[:warm]:
         fitness_of(SPEC, g)
     before = _rss_mb()
-    for g in batch[warm:]:
+    checkpoints = []
+    for i, g in enumerate(batch[warm:], start=warm + 1):
         fitness_of(SPEC, g)
+        if i % 250 == 0:
+            checkpoints.append(f"{i}:{_rss_mb():.1f}")
     after = _rss_mb()
     return {"evaluations": evaluations, "rss_after_warmup_mb": before, "rss_end_mb": after,
-            "growth_mb": after - before}
+            "growth_mb": after - before, "rss_mb_at": " ".join(checkpoints)}
 
 
 BENCHES = {"throughput": bench_throughput, "step-share": bench_step_share, "speedup": bench_speedup,
@@ -180,12 +208,13 @@ BENCHES = {"throughput": bench_throughput, "step-share": bench_step_share, "spee
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("bench", choices=(*BENCHES, "all"))
-    parser.add_argument("--generations", type=int, default=3, help="generations each timing averages")
+    parser.add_argument("--generations", type=int, default=3, help="generations each timing takes the median of")
+    parser.add_argument("--evaluations", type=int, default=1000, help="evaluations of the memory benchmark")
     args = parser.parse_args(argv)
     names = list(BENCHES) if args.bench == "all" else [args.bench]
     print(f"load average before: {os.getloadavg()[0]:.2f} (2 cores)")
     for name in names:
-        result = BENCHES[name]() if name == "memory" else BENCHES[name](args.generations)
+        result = BENCHES[name](args.evaluations) if name == "memory" else BENCHES[name](args.generations)
         print(name + ": " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
                                       for k, v in result.items()), flush=True)
     print(f"load average after: {os.getloadavg()[0]:.2f}")

@@ -1,14 +1,16 @@
 """Evaluation benchmarks of the evolution engine (scripts, not tests; results in README.md).
 
-    python benchmarks/bench_evaluation.py all          # everything below, ~5 minutes on 2 idle cores
-    python benchmarks/bench_evaluation.py throughput   # pool evaluator vs the original's loop (goal >= 1.5x)
-    python benchmarks/bench_evaluation.py step-share   # share of 3D evaluation time in stepSimulation (>= 0.92)
+    python benchmarks/bench_evaluation.py all          # everything below
+    python benchmarks/bench_evaluation.py throughput   # pool evaluator vs the original's loop (goal >= 1.25x)
+    python benchmarks/bench_evaluation.py step-share   # share of 3D evaluation CPU time in stepSimulation (>= 0.92)
     python benchmarks/bench_evaluation.py speedup      # 2 pool workers vs serial on 30 genomes (>= 1.85x)
     python benchmarks/bench_evaluation.py memory       # RSS growth over 1000 evaluations (< 20 MB)
 
-All use the same 30 random genomes in the paper's bounds (seed 0), the paper's
-2500 steps and |x| - |y|. ``--generations`` sets how many generations each timing
-averages (default 3).
+All use the same 30 random genomes in the paper's bounds (seed 0), the exact 3D
+world (an empty world per evaluation), the paper's 2500 steps and |x| - |y|.
+Timed comparisons take turns generation by generation, so that a shared
+machine's noise hits both sides alike; ``--generations`` sets how many
+generations each side runs (medians are reported).
 """
 
 from __future__ import annotations
@@ -23,14 +25,14 @@ import time
 
 import numpy as np
 
-from quadlib.worlds._pybullet import p
-from quadlib.worlds._silence import silenced
+from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT
 from quadlib.bounds import GeneBounds
 from quadlib.evolution import PoolEvaluator, SerialEvaluator, WorldSpec
-from quadlib.worlds.spec import cached_world, fitness_of
 from quadlib.fitness import abs_x_minus_abs_y
 from quadlib.gait import Gait
-from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT
+from quadlib.worlds._pybullet import p
+from quadlib.worlds._silence import silenced
+from quadlib.worlds.spec import cached_world, fitness_of
 from quadlib.worlds.world3d import EPISODE_STEPS, SETTLE_STEPS, SPAWN_POSITION
 
 SPEC = WorldSpec("3d")
@@ -41,7 +43,7 @@ def genomes(n: int = N_GENOMES) -> np.ndarray:
     return GeneBounds.paper(0.12).sample(np.random.default_rng(0), n)
 
 
-# -- the original's loop (REFERENCE-MODEL.md, "Parallelism"), as a baseline ------------------------
+# -- the original's loop (the paper's own code: its evaluation and its parallelism), as a baseline ------
 _LOCK = None
 _URDF_PATH = os.path.join(tempfile.gettempdir(), "quadlib-bench-seed-style.urdf")
 

@@ -21,13 +21,19 @@ import sys
 import time
 
 import numpy as np
+from snapshot_world import SnapshotWorld
+from world3d_variants import ForkedWorld, NoVisualsWorld
 
 from quadlib.bounds import GeneBounds
 from quadlib.gait import PAPER_GAITS, Gait, load_gait
 from quadlib.worlds._pybullet import p
-from quadlib.worlds.world3d import World3D, _URDF_COLUMNS, _URDF_JOINTS, SETTLE_STEPS, SPAWN_POSITION
-from snapshot_world import SnapshotWorld
-from world3d_variants import ForkedWorld, NoVisualsWorld
+from quadlib.worlds.world3d import (
+    _URDF_COLUMNS,
+    _URDF_JOINTS,
+    SETTLE_STEPS,
+    SPAWN_POSITION,
+    World3D,
+)
 
 GOAL = 1.10  # exact / snapshot, s per evaluation
 
@@ -67,7 +73,7 @@ def interleaved(worlds: dict, gaits: list, repeats: int) -> dict:
 
 
 def _row(label: str, times: dict, base: str, others: list) -> str:
-    cells = [f"{np.median(times[base]['wall']):.4f}"]
+    cells = [f"{np.median(times[base]['wall']):.4f}", f"{np.median(times[base]['cpu']):.4f}"]
     for name in others:
         wall, cpu = times[name]["wall"], times[name]["cpu"]
         paired = np.median(wall / times[base]["wall"])
@@ -79,7 +85,7 @@ def _row(label: str, times: dict, base: str, others: list) -> str:
 def report(worlds: dict, base: str, repeats: int) -> dict:
     """Print one table row per gait set; returns name -> whether it gave ``base``'s bits on every gait."""
     others = [n for n in worlds if n != base]
-    head = [f"{base} s/eval"] + [c for n in others for c in (f"{n} s/eval", f"{n}/{base} (medians)",
+    head = [f"{base} s/eval", f"{base} CPU s/eval"] + [c for n in others for c in (f"{n} s/eval", f"{n}/{base} (medians)",
                                                              "median of paired ratios", "CPU-time ratio")]
     print("| gaits | " + " | ".join(head) + " |")
     print("|" + " --- |" * (len(head) + 1))

@@ -27,10 +27,10 @@ import struct
 
 import numpy as np
 
-from quadlib.errors import PhysicsError
+from quadlib.errors import EvaluationError
 from quadlib.gait import N_JOINTS, as_gait
 from quadlib.worlds._pybullet import p
-from quadlib.worlds.world3d import EPISODE_STEPS, World3D, _URDF_JOINTS
+from quadlib.worlds.world3d import _URDF_JOINTS, EPISODE_STEPS, World3D
 
 
 @contextlib.contextmanager
@@ -83,7 +83,7 @@ def in_child(run) -> np.ndarray:
         os.close(read_fd)
         os.waitpid(pid, 0)
     if len(data) != 24:
-        raise PhysicsError("the forked 3D evaluation died before sending its final position")
+        raise EvaluationError("the forked 3D evaluation died before sending its final position")
     return np.array(struct.unpack("3d", data))
 
 

@@ -132,33 +132,55 @@ def bench_throughput(generations: int, workers: int = 2) -> dict:
             "speedup_total": sum(seed_s) / sum(pool_s), "identical_fitness": identical}
 
 
-def bench_step_share(generations: int) -> dict:
-    """CPU time inside ``stepSimulation`` (settle and control steps) over all of ``fitness_of``'s, one process.
+def _timed_calls(function, inside: list):
+    """``function`` wrapped: each call's wall time is added to ``inside[0]``; ``inside[1]`` counts calls."""
+    clock = time.perf_counter
 
-    CPU time of the process (``time.process_time``), not wall time: waiting for a core is no one's share.
+    def timed(*args, **kwargs):
+        t0 = clock()
+        out = function(*args, **kwargs)
+        inside[0] += clock() - t0
+        inside[1] += 1
+        return out
+
+    return timed
+
+
+def _wrapper_cost(calls: int = 50_000) -> float:
+    """Seconds the timing wrapper adds per call (measured around a C no-op, ``abs(0)``)."""
+    wrapped = _timed_calls(abs, [0.0, 0])
+    started = time.perf_counter()
+    for _ in range(calls):
+        abs(0)
+    bare = time.perf_counter() - started
+    started = time.perf_counter()
+    for _ in range(calls):
+        wrapped(0)
+    return max(0.0, (time.perf_counter() - started - bare) / calls)
+
+
+def bench_step_share(generations: int) -> dict:
+    """Time inside ``stepSimulation`` (settle and control steps) over all of ``fitness_of``'s, one process.
+
+    Wall clock (``perf_counter``): waiting for a core hits inside and outside alike. The wrapper's own
+    cost per step (two clock reads, a Python call; measured around a no-op) is taken out of the total
+    for ``share``; ``share_raw`` leaves it in.
     """
     batch = genomes()
     cached_world(SPEC)  # the client is made once per process, as in every worker (each run resets it)
-    inside = [0.0]
-    real_step, clock = p.stepSimulation, time.process_time
-
-    def timed_step(*args, **kwargs):
-        t0 = clock()
-        out = real_step(*args, **kwargs)
-        inside[0] += clock() - t0
-        return out
-
-    p.stepSimulation = timed_step
+    inside, real_step = [0.0, 0], p.stepSimulation
+    p.stepSimulation = _timed_calls(real_step, inside)
     try:
-        started = clock()
+        started = time.perf_counter()
         for _ in range(generations):
             for g in batch:
                 fitness_of(SPEC, g)
-        total = clock() - started
+        total = time.perf_counter() - started
     finally:
         p.stepSimulation = real_step
-    return {"evaluations": generations * len(batch), "total_cpu_s": total, "step_cpu_s": inside[0],
-            "share": inside[0] / total}
+    overhead = _wrapper_cost() * inside[1]
+    return {"evaluations": generations * len(batch), "total_s": total, "step_s": inside[0],
+            "wrapper_s": overhead, "share": inside[0] / (total - overhead), "share_raw": inside[0] / total}
 
 
 def bench_speedup(generations: int, workers: int = 2) -> dict:

@@ -220,6 +220,7 @@ def bench_memory(evaluations: int = 1000, warm: int = 30) -> dict:
         fitness_of(SPEC, g)
         if i % 250 == 0:
             checkpoints.append(f"{i}:{_rss_mb():.1f}")
+            print(f"  memory: {checkpoints[-1]} MB after {i} evaluations", flush=True)
     after = _rss_mb()
     return {"evaluations": evaluations, "rss_after_warmup_mb": before, "rss_end_mb": after,
             "growth_mb": after - before, "rss_mb_at": " ".join(checkpoints)}

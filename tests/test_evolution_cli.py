@@ -1,4 +1,4 @@
-"""``python -m quadlib evolve``: the contract of its options and of its JSON output."""
+"""``quadlib evolve``: the contract of its options and of its JSON output (replays: test_cli_replay.py)."""
 
 import json
 import subprocess
@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from quadlib.cli.main import main
+from quadlib.evolution import without_timing
 from quadlib.worlds import spec as worlds
 
 FAST = ["--population", "4", "--generations", "2", "--steps", "300", "--seed", "3"]
@@ -37,14 +38,6 @@ def test_evolve_prints_one_line_per_generation(tmp_path, capsys):
     assert all(word in lines[0] for word in ("best", "mean", "evals/s", "ETA"))
 
 
-def test_the_best_genome_replays_with_simulate(tmp_path, capsys):
-    status, out = evolve_cli(tmp_path, "--quiet")
-    capsys.readouterr()
-    assert main(["simulate", str(out), "--steps", "300", "--json"]) == 0
-    replay = json.loads(capsys.readouterr().out)
-    assert replay["fitness"]["abs_x_minus_abs_y"] == json.loads(out.read_text())["best_fitness"]
-
-
 @pytest.mark.parametrize("fitness", ["x_minus_abs_y", "euclidean"])
 def test_evolve_takes_the_other_fitnesses(tmp_path, fitness):
     status, out = evolve_cli(tmp_path, "--fitness", fitness, "--quiet", "--generations", "1")
@@ -60,18 +53,18 @@ def test_the_mutation_can_be_swapped_and_is_recorded(tmp_path):
 
 def test_two_workers_write_the_serial_result(tmp_path):
     _, serial = evolve_cli(tmp_path, "--quiet")
-    history = json.loads(serial.read_text())["history"]
+    history = without_timing(json.loads(serial.read_text())["history"])
     _, pooled = evolve_cli(tmp_path, "--quiet", "--workers", "2")
-    assert json.loads(pooled.read_text())["history"] == history
+    assert without_timing(json.loads(pooled.read_text())["history"]) == history
 
 
 def test_resume_continues_the_checkpoint(tmp_path):
     ckpt = tmp_path / "run.ckpt.json"
     _, straight = evolve_cli(tmp_path, "--quiet", "--generations", "3")
-    history = json.loads(straight.read_text())["history"]
+    history = without_timing(json.loads(straight.read_text())["history"])
     evolve_cli(tmp_path, "--quiet", "--generations", "1", "--checkpoint", str(ckpt))
     status, resumed = evolve_cli(tmp_path, "--quiet", "--generations", "3", "--checkpoint", str(ckpt), "--resume")
-    assert status == 0 and json.loads(resumed.read_text())["history"] == history
+    assert status == 0 and without_timing(json.loads(resumed.read_text())["history"]) == history
 
 
 def test_a_resume_with_other_settings_exits_2_naming_the_difference(tmp_path, capsys):
@@ -93,6 +86,9 @@ BAD_ARGUMENTS = {
     "workers and scheduler": (["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "not both"),
     "seed not a number": (["--seed", "one"], "--seed"),
     "mutation rate above 1": (["--mutation-rate", "2"], "--mutation-rate"),
+    "steps beyond ten simulated minutes": (["--steps", "144001"], "argument --steps: expected a whole number of "
+                                           "simulation steps (settle included) in 200..144000, got 144001"),
+    "workers beyond the bound": (["--workers", "100000"], "argument --workers: expected a number of processes in 1..256"),
 }
 
 
@@ -120,3 +116,16 @@ def test_bad_arguments_from_the_shell_print_no_traceback(tmp_path):
                            "--population", "-3"], capture_output=True, text=True)
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
+
+
+def test_an_out_whose_folder_cannot_be_made_exits_2_before_the_run(tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    assert main(["evolve", *FAST, "--out", str(blocker / "run.json")]) == 2
+    err = capsys.readouterr().err
+    assert "a_file: is a file, not a folder (the folder of --out)" in err and len(err.strip().splitlines()) == 1
+
+
+def test_an_out_that_is_a_folder_exits_2(tmp_path, capsys):
+    assert main(["evolve", *FAST, "--out", str(tmp_path)]) == 2
+    assert f"--out {tmp_path} is a folder, not a file" in capsys.readouterr().err

@@ -2,7 +2,8 @@
 
     python benchmarks/bench_evaluation.py all          # everything below
     python benchmarks/bench_evaluation.py throughput   # pool evaluator vs the original's loop (goal >= 1.25x)
-    python benchmarks/bench_evaluation.py step-share   # share of 3D evaluation CPU time in stepSimulation (>= 0.92)
+    python benchmarks/bench_evaluation.py step-share   # share of 3D evaluation time in stepSimulation (>= 0.92)
+    python benchmarks/bench_evaluation.py call-shares  # the same, for every pybullet call an evaluation makes
     python benchmarks/bench_evaluation.py speedup      # 2 pool workers vs serial on 30 genomes (>= 1.85x)
     python benchmarks/bench_evaluation.py memory       # RSS growth over 1000 evaluations (< 20 MB)
 
@@ -32,8 +33,10 @@ from quadlib.fitness import abs_x_minus_abs_y
 from quadlib.gait import Gait
 from quadlib.worlds._pybullet import p
 from quadlib.worlds._silence import silenced
-from quadlib.worlds.spec import cached_world, fitness_of
-from quadlib.worlds.world3d import EPISODE_STEPS, SETTLE_STEPS, SPAWN_POSITION
+from quadlib.worlds.cache import cached_world
+from quadlib.worlds.episode import EPISODE_STEPS, SETTLE_STEPS
+from quadlib.worlds.spec import fitness_of
+from quadlib.worlds.world3d import SPAWN_POSITION
 
 SPEC = WorldSpec("3d")
 N_GENOMES = 30
@@ -183,6 +186,32 @@ def bench_step_share(generations: int) -> dict:
             "wrapper_s": overhead, "share": inside[0] / (total - overhead), "share_raw": inside[0] / total}
 
 
+_CALLS = ("stepSimulation", "setJointMotorControlArray", "loadURDF", "resetSimulation", "createMultiBody",
+          "createCollisionShape", "setGravity", "getBasePositionAndOrientation")
+
+
+def bench_call_shares(generations: int) -> dict:
+    """Share of ``fitness_of``'s wall time in each pybullet call it makes (the rest: Python), one process."""
+    batch = genomes()
+    cached_world(SPEC)
+    inside = {name: [0.0, 0] for name in _CALLS}
+    real = {name: getattr(p, name) for name in _CALLS}
+    for name in _CALLS:
+        setattr(p, name, _timed_calls(real[name], inside[name]))
+    try:
+        started = time.perf_counter()
+        for _ in range(generations):
+            for g in batch:
+                fitness_of(SPEC, g)
+        total = time.perf_counter() - started
+    finally:
+        for name in _CALLS:
+            setattr(p, name, real[name])
+    total -= _wrapper_cost() * sum(calls for _, calls in inside.values())
+    shares = {name: seconds / total for name, (seconds, _) in inside.items()}
+    return {"evaluations": generations * len(batch), **shares, "python": 1 - sum(shares.values())}
+
+
 def bench_speedup(generations: int, workers: int = 2) -> dict:
     """Serial and warm-pool generations taking turns; medians of s per generation."""
     batch = genomes()
@@ -226,7 +255,8 @@ def bench_memory(evaluations: int = 1000, warm: int = 30) -> dict:
             "growth_mb": after - before, "rss_mb_at": " ".join(checkpoints)}
 
 
-BENCHES = {"throughput": bench_throughput, "step-share": bench_step_share, "speedup": bench_speedup,
+BENCHES = {"throughput": bench_throughput, "step-share": bench_step_share, "call-shares": bench_call_shares,
+           "speedup": bench_speedup,
            "memory": bench_memory}
 
 

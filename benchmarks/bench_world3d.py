@@ -27,13 +27,8 @@ from world3d_variants import ForkedWorld, NoVisualsWorld
 from quadlib.bounds import GeneBounds
 from quadlib.gait import PAPER_GAITS, Gait, load_gait
 from quadlib.worlds._pybullet import p
-from quadlib.worlds.world3d import (
-    _URDF_COLUMNS,
-    _URDF_JOINTS,
-    SETTLE_STEPS,
-    SPAWN_POSITION,
-    World3D,
-)
+from quadlib.worlds.episode import SETTLE_STEPS
+from quadlib.worlds.world3d import _URDF_COLUMNS, _URDF_JOINTS, SPAWN_POSITION, World3D
 
 GOAL = 1.10  # exact / snapshot, s per evaluation
 

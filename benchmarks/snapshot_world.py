@@ -21,7 +21,8 @@ from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT
 from quadlib.gait import N_JOINTS, as_gait
 from quadlib.worlds._pybullet import p
 from quadlib.worlds._silence import silenced
-from quadlib.worlds.world3d import EPISODE_STEPS, GRAVITY, SETTLE_STEPS, SPAWN_POSITION
+from quadlib.worlds.episode import EPISODE_STEPS, GRAVITY, SETTLE_STEPS
+from quadlib.worlds.world3d import SPAWN_POSITION
 
 _JOINTS = list(range(N_JOINTS))
 _COLUMNS = list(PAPER_INDEX_OF_URDF_JOINT)  # URDF joint j takes the gait's joint _COLUMNS[j]

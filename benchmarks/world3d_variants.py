@@ -30,7 +30,8 @@ import numpy as np
 from quadlib.errors import EvaluationError
 from quadlib.gait import N_JOINTS, as_gait
 from quadlib.worlds._pybullet import p
-from quadlib.worlds.world3d import _URDF_JOINTS, EPISODE_STEPS, World3D
+from quadlib.worlds.episode import EPISODE_STEPS
+from quadlib.worlds.world3d import _URDF_JOINTS, World3D
 
 
 @contextlib.contextmanager

@@ -16,12 +16,12 @@ import numpy as np
 
 from quadlib.analysis.synthetic import synthetic_rollout
 from quadlib.course.selfcheck import check_function
+from quadlib.worlds.world3d import original_final_positions
 
 DUTY = "duty_factor"
 FITNESS = "forward_fitness"
-# final (x, y) of the four paper gaits in quadlib's 3D world (python -m quadlib reproduce), m
-PAPER_FINAL_XY = {"boogie": (-0.019, 0.000), "pacing": (-3.82, -2.12), "trot": (-8.97, 0.63),
-                  "speed_boat": (-21.1, -1.14)}
+# final (x, y) of the four paper gaits, m: the original simulator's own, which quadlib's 3D world gives
+PAPER_FINAL_XY = {name: tuple(xyz[:2]) for name, xyz in original_final_positions().items()}
 
 
 def contact_cases() -> list[np.ndarray]:

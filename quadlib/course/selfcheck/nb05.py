@@ -21,7 +21,7 @@ from quadlib.worlds.world3d import original_final_positions
 DUTY = "duty_factor"
 FITNESS = "forward_fitness"
 # final (x, y) of the four paper gaits, m: the original simulator's own, which quadlib's 3D world gives
-PAPER_FINAL_XY = {name: tuple(xyz[:2]) for name, xyz in original_final_positions().items()}
+PAPER_FINAL_XY = {name: (round(xyz[0], 3), round(xyz[1], 3)) for name, xyz in original_final_positions().items()}
 
 
 def contact_cases() -> list[np.ndarray]:

@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
-from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves, random_search,
-                                 summary)
+from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves,
+                                                    late_means, random_search, standing_at, summary)
+from quadlib.errors import ConfigError
 
 SPHERE = WorldSpec("sphere")
 
@@ -51,3 +52,34 @@ def test_compare_with_random_gives_random_search_the_gas_evaluations():
 def test_the_ga_beats_random_search_on_the_toy_sphere():
     comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=30, seeds=[1], stream=None)
     assert summary(comparison)[0]["winner"] == "GA"
+
+
+def two_seed_comparison():
+    """A hand-made comparison of two seeds over three generations (30, 58, 86 evaluations)."""
+    ends = [30, 58, 86]
+    return {"runs": [
+        {"seed": 1, "ga": {"evaluations": ends, "best": [1.0, 2.0, 5.0], "mean": [0.5, 1.0, 3.0]},
+         "random": {"evaluations": ends, "best": [1.0, 3.0, 3.0], "mean": [0.5, None, 0.7]}},
+        {"seed": 2, "ga": {"evaluations": ends, "best": [2.0, 2.0, 4.0], "mean": [1.0, 1.5, 2.0]},
+         "random": {"evaluations": ends, "best": [2.0, 2.5, 6.0], "mean": [1.0, 0.9, 0.5]}}]}
+
+
+def test_standing_at_counts_the_seeds_each_method_leads_at_that_many_evaluations():
+    standing = standing_at(two_seed_comparison(), 58)
+    assert (standing["ga_leads"], standing["random_leads"], standing["seeds"]) == (0, 2, 2)
+    assert (standing["ga_median"], standing["random_median"]) == (2.0, 2.75)
+
+
+def test_standing_at_counts_a_tie_for_neither_method():
+    standing = standing_at(two_seed_comparison(), 30)
+    assert standing["ga_leads"] == standing["random_leads"] == 0
+
+
+def test_standing_at_refuses_a_count_that_is_not_a_generation_end():
+    with pytest.raises(ConfigError, match="evaluations=40 is not a generation end"):
+        standing_at(two_seed_comparison(), 40)
+
+
+def test_late_means_average_the_last_generations_of_every_seed_and_skip_empty_batches():
+    assert late_means(two_seed_comparison(), generations=2) == {"ga": (1.0 + 3.0 + 1.5 + 2.0) / 4,
+                                                                  "random": (0.7 + 0.9 + 0.5) / 3}

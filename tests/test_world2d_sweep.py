@@ -33,6 +33,17 @@ def test_two_workers_give_the_same_map(small):
                           small.x)
 
 
+def test_the_median_over_forces_gives_one_distance_per_frequency_from_the_strong_forces_only():
+    sweep = Sweep(gait=load_gait("trot"), forces=np.array([1.0, 2.0, 3.0, 4.0]), frequencies=np.array([0.1, 0.2]),
+                  x=np.array([[-9.0, -1.0, -2.0, -6.0], [5.0, 0.0, 1.0, 2.0]]))
+    assert sweep.median_over_forces(min_force=2.0).tolist() == [2.0, 1.0]
+
+
+def test_the_median_over_forces_names_a_min_force_above_the_grid(small):
+    with pytest.raises(GaitError, match="min_force=99 N\\*m is above every force"):
+        small.median_over_forces(min_force=99)
+
+
 def test_a_sweep_survives_a_round_trip_through_json(small, tmp_path):
     again = load_sweep(small.save(tmp_path / "s.json"))
     assert np.array_equal(again.x, small.x) and again.gait == small.gait and again.steps == STEPS

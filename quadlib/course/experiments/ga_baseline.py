@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from quadlib.bounds import GeneBounds
+from quadlib.errors import ConfigError
 from quadlib.evolution import GAConfig, WorldSpec, evolve, make_evaluator
 from quadlib.io import saved_json_text
 
@@ -149,6 +150,41 @@ def summary(comparison: dict) -> list[dict]:
         rows.append({"seed": run["seed"], "evaluations": run["ga"]["evaluations"][-1], "ga": ga, "random": rs,
                      "winner": "GA" if ga > rs else ("random" if rs > ga else "tie")})
     return rows
+
+
+def standing_at(comparison: dict, evaluations: int) -> dict:
+    """Where the seeds stand after ``evaluations`` simulations: each method's best so far, over the seeds.
+
+    ``evaluations`` must be a generation end of the GA (30, 58, 86, ...: see ``ga_evaluations``), where
+    both methods' curves are recorded. Returns it, the number of seeds, each method's median best (m)
+    and how many seeds each method leads (a tie counts for neither).
+    """
+    ga, rs = [], []
+    for run in comparison["runs"]:
+        ends = list(run["ga"]["evaluations"])
+        if evaluations not in ends:
+            raise ConfigError(f"evaluations={evaluations} is not a generation end of seed {run['seed']}'s run "
+                              f"(recorded: {ends[0]}, {ends[1]}, ... {ends[-1]})")
+        i = ends.index(evaluations)
+        ga.append(run["ga"]["best"][i])
+        rs.append(run["random"]["best"][i])
+    ga, rs = np.asarray(ga, dtype=float), np.asarray(rs, dtype=float)
+    return {"evaluations": evaluations, "seeds": int(ga.size), "ga_median": float(np.median(ga)),
+            "random_median": float(np.median(rs)), "ga_leads": int(np.sum(ga > rs)),
+            "random_leads": int(np.sum(rs > ga))}
+
+
+def late_means(comparison: dict, generations: int = 10) -> dict:
+    """Mean fitness (m) over the last ``generations`` generations of every seed, per method.
+
+    For the GA the mean of its populations; for random search the mean of its draws in the
+    same batches of evaluations (batches with no finite fitness are skipped).
+    """
+    def mean(method: str) -> float:
+        values = [v for run in comparison["runs"] for v in run[method]["mean"][-generations:] if v is not None]
+        return float(np.mean(values))
+
+    return {"ga": mean("ga"), "random": mean("random")}
 
 
 def load_comparison(name_or_path) -> dict:

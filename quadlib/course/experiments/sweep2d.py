@@ -55,6 +55,14 @@ class Sweep:
         return {"force": float(self.forces[j]), "frequency": float(self.frequencies[i]),
                 "x": float(self.x[i, j]), "distance": float(self.distance[i, j])}
 
+    def median_over_forces(self, min_force: float = 0.0) -> np.ndarray:
+        """Each frequency's median distance |x| (m) over the forces >= ``min_force`` (N*m): one per row."""
+        strong = self.forces >= min_force
+        if not strong.any():
+            raise GaitError(f"min_force={min_force} N*m is above every force of the sweep "
+                            f"(largest {self.forces.max():g} N*m)")
+        return np.nanmedian(self.distance[:, strong], axis=1)
+
     def to_dict(self) -> dict:
         return {"gait": self.gait.to_dict(), "forces": self.forces.tolist(),
                 "frequencies": self.frequencies.tolist(), "x": self.x.tolist(), "steps": self.steps,

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quadlib import GaitError, load_gait
-from quadlib.course.experiments.sweep2d import load_sweep, plot_sweep, sweep_force_frequency
+from quadlib.course.experiments.sweep2d import Sweep, load_sweep, plot_sweep, sweep_force_frequency
 from quadlib.worlds.world2d import World2D
 
 STEPS = 400

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from quadlib import GaitError, load_gait
-from quadlib.course.experiments.sweep2d import load_sweep, plot_sweep, sweep_force_frequency
+from quadlib.course.experiments.sweep2d import Sweep, load_sweep, plot_sweep, sweep_force_frequency
 from quadlib.worlds.world2d import World2D
 
 STEPS = 400
@@ -31,6 +31,17 @@ def test_the_best_cell_is_the_farthest(small):
 def test_two_workers_give_the_same_map(small):
     assert np.array_equal(sweep_force_frequency("trot", [1.0, 3.0], [0.06, 0.12, 0.18], steps=STEPS, workers=2).x,
                           small.x)
+
+
+def test_the_median_over_forces_gives_one_distance_per_frequency_from_the_strong_forces_only():
+    sweep = Sweep(gait=load_gait("trot"), forces=np.array([1.0, 2.0, 3.0, 4.0]), frequencies=np.array([0.1, 0.2]),
+                  x=np.array([[-9.0, -1.0, -2.0, -6.0], [5.0, 0.0, 1.0, 2.0]]))
+    assert sweep.median_over_forces(min_force=2.0).tolist() == [2.0, 1.0]
+
+
+def test_the_median_over_forces_names_a_min_force_above_the_grid(small):
+    with pytest.raises(GaitError, match="min_force=99 N\\*m is above every force"):
+        small.median_over_forces(min_force=99)
 
 
 def test_a_sweep_survives_a_round_trip_through_json(small, tmp_path):

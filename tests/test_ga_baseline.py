@@ -5,12 +5,8 @@ import pytest
 
 from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
 from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves,
-<<<<<<< HEAD
-                                                    random_search, winners)
-=======
-                                                    late_means, random_search, standing_at, summary)
+                                                    late_means, random_search, standing_at, winners)
 from quadlib.errors import ConfigError
->>>>>>> nba
 
 SPHERE = WorldSpec("sphere")
 
@@ -68,10 +64,7 @@ def test_compare_with_random_gives_random_search_the_gas_evaluations():
 
 def test_the_ga_beats_random_search_on_the_toy_sphere():
     comparison = compare_with_random(SPHERE, GAConfig.paper(), generations=30, seeds=[1], stream=None)
-<<<<<<< HEAD
     assert winners(comparison)[0]["winner"] == "GA"
-=======
-    assert summary(comparison)[0]["winner"] == "GA"
 
 
 def two_seed_comparison():
@@ -103,4 +96,3 @@ def test_standing_at_refuses_a_count_that_is_not_a_generation_end():
 def test_late_means_average_the_last_generations_of_every_seed_and_skip_empty_batches():
     assert late_means(two_seed_comparison(), generations=2) == {"ga": (1.0 + 3.0 + 1.5 + 2.0) / 4,
                                                                   "random": (0.7 + 0.9 + 0.5) / 3}
->>>>>>> nba

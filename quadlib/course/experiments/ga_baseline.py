@@ -29,16 +29,11 @@ from pathlib import Path
 import numpy as np
 
 from quadlib.bounds import GeneBounds
-<<<<<<< HEAD
+from quadlib.errors import ConfigError
 from quadlib.evolution import GAConfig, Limits, RandomSearch, Run, WorldSpec, drive, make_evaluator
 from quadlib.evolution.history import best_so_far  # noqa: F401  (one definition, re-exported here)
 from quadlib.evolution.methods import at_equal_evaluations
 from quadlib.io import json_float, saved_json_text
-=======
-from quadlib.errors import ConfigError
-from quadlib.evolution import GAConfig, WorldSpec, evolve, make_evaluator
-from quadlib.io import saved_json_text
->>>>>>> nba
 
 
 def random_search(evaluator, bounds: GeneBounds, evaluations: int, seed) -> Run:

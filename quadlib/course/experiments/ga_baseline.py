@@ -15,7 +15,7 @@ the GA, CMA-ES and random search of ``beyond.compare`` do.
 
 Command line (writes the JSON that notebook 03 loads)::
 
-    python -m quadlib.course.experiments.ga_baseline --world 2d --generations 100 --seeds 1 2 3 4 5 --workers 2 \\
+    quadlib ga-baseline --world 2d --generations 100 --seeds 1 2 3 4 5 --workers 2 \\
         --out data/results/nb03_ga_vs_random_2d.json
 """
 

@@ -16,9 +16,9 @@ Random draws come from ``numpy.random.default_rng([seed, gait, kind, scale])``:
 the same seed gives the same runs, in any order, serial or parallel (the runs
 go through ``quadlib.evolution.evaluators``, so a process pool or Dask works too).
 
-The committed sweep was made with (1080 perturbed runs, 7.5 minutes on one core of a busy machine)::
+The committed sweep was made with (1080 perturbed runs; its file records the time it took)::
 
-    python -m quadlib.course.experiments.sensitivity --n 30 --out data/results/paper_sensitivity.json
+    quadlib sensitivity --n 30 --workers 2 --out data/results/paper_sensitivity.json
 """
 
 from __future__ import annotations

@@ -7,7 +7,7 @@ The paper's fitness in 2D is |x| (there is no y).
 
 Command line (writes the JSON that notebook 02 loads)::
 
-    python -m quadlib.course.experiments.sweep2d --gait trot --forces 0.25 5 40 --frequencies 0.02 0.4 40 \\
+    quadlib sweep2d --gait trot --forces 0.25 5 40 --frequencies 0.02 0.4 40 \\
         --workers 2 --out data/results/nb02_sweep_trot.json
 
 ``--forces LOW HIGH N`` and ``--frequencies LOW HIGH N`` are ``numpy.linspace`` grids.

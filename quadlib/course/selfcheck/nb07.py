@@ -4,7 +4,7 @@ The student writes ``spearman(a, b)`` for two equally long lists of numbers
 (fitness of the same genomes under two simulator settings) and returns one float
 in [-1, 1]: the Pearson correlation of the two lists' *ranks*, tied values
 sharing the average of their ranks. The check compares it with
-``quadlib.course.experiments.beyond.stats.spearman`` on a few small cases chosen so that each usual
+``quadlib.analysis.stats.spearman`` on a few small cases chosen so that each usual
 mistake gives a different answer, and names the mistake it recognises.
 """
 
@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from quadlib.course.experiments.beyond.stats import rankdata, spearman
+from quadlib.analysis.stats import rankdata, spearman
 from quadlib.course.selfcheck import check_function
 
 TITLE = "spearman"

@@ -5,10 +5,10 @@
 - ``compare``: the paper's GA against CMA-ES (``cma``) and random search.
 - ``robust``: fitness averaged over perturbed worlds (friction, masses); held-out tests.
 - ``fidelity``: solver iterations and time step against time and rank agreement.
-- ``stats``: ranks, Spearman's correlation, best-so-far curves and their spread.
 - ``budget``: any ask/tell optimiser for a fixed number of evaluations (the engine's driver).
 - ``experiments``: the four by name with the saved runs' settings; ``results``: the saved JSON results.
-- ``plots`` and ``report``: the notebook's figures and text tables.
+- ``report``: the notebook's text tables (its figures: ``quadlib.viz.experiment_plots``; ranks and
+  correlations: ``quadlib.analysis.stats``).
 
 Run the long experiments with ``quadlib beyond <experiment> --out FILE``.
 """
@@ -20,7 +20,8 @@ from quadlib.course.experiments.beyond.compare import CMAES, RandomSearch, make_
 from quadlib.course.experiments.beyond.fidelity import Fidelity
 from quadlib.course.experiments.beyond.results import load_result
 from quadlib.course.experiments.beyond.robust import NOMINAL, Perturbation, RobustTask, draw_perturbations
-from quadlib.course.experiments.beyond.stats import best_so_far, rankdata, spearman
+from quadlib.analysis.stats import rankdata, spearman
+from quadlib.evolution.history import best_so_far
 
 __all__ = ["BODY_GENES", "BODY_GENE_NAMES", "BudgetRun", "CMAES", "COEVOLUTION_GENE_NAMES", "CoevolutionTask",
            "Fidelity", "NOMINAL", "Perturbation", "RandomSearch", "RobustTask", "best_so_far",

@@ -30,7 +30,7 @@ from quadlib.body.morphology import PAPER_BODY
 from quadlib.worlds.episode import EPISODE_STEPS, SETTLE_STEPS, TIME_STEP
 from quadlib.worlds.world3d import Physics, World3D
 from quadlib.fitness import score
-from quadlib.course.experiments.beyond.stats import spearman
+from quadlib.analysis.stats import spearman
 
 PAPER_SOLVER_ITERATIONS = 50  # pybullet's default numSolverIterations (the paper never set it)
 WALKER_THRESHOLD = 0.5  # m of |fitness|: a genome that "walks" (our choice)

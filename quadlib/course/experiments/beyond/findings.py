@@ -13,7 +13,7 @@ import numpy as np
 
 from quadlib.body.morphology import PAPER_BODY
 from quadlib.course.experiments.beyond.fidelity import DEFAULT
-from quadlib.course.experiments.beyond.plots import curves_by_label
+from quadlib.viz.experiment_plots import curves_by_label
 from quadlib.io import floats_from_json
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from quadlib.io import floats_from_json as fitness_from_json
-from quadlib.course.experiments.beyond.plots import curves_by_label
+from quadlib.viz.experiment_plots import curves_by_label
 
 
 def _f(value, digits: int = 2) -> str:

@@ -38,7 +38,7 @@ from quadlib.worlds.episode import EPISODE_STEPS, PLANE_FRICTION
 from quadlib.worlds.perturbation import NOMINAL, Perturbation
 from quadlib.worlds.world3d import World3D
 from quadlib.course.experiments.beyond.budget import run_budget
-from quadlib.course.experiments.beyond.stats import summary
+from quadlib.analysis.stats import summary
 
 PERTURBATION_RANGES = {  # uniform ranges (our choice): the ground's friction, then factors on the masses
     "ground_friction": (0.25, 0.75),

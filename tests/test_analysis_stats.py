@@ -1,11 +1,12 @@
-"""Ranks, Spearman's correlation and best-so-far curves (quadlib.course.experiments.beyond.stats)."""
+"""Ranks, Spearman's correlation and best-so-far curves (quadlib.analysis.stats)."""
 
 import math
 
 import numpy as np
 import pytest
 
-from quadlib.course.experiments.beyond.stats import best_so_far, rankdata, spearman, spread, summary
+from quadlib.analysis.stats import rankdata, spearman, spread, summary
+from quadlib.evolution.history import best_so_far
 
 
 def test_ranks_start_at_one_for_the_smallest():

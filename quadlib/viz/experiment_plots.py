@@ -1,4 +1,4 @@
-"""The figures of notebook 07, from saved results (plain dicts loaded from JSON).
+"""The figures of the experiments of notebook 07, from saved results (plain dicts loaded from JSON).
 
 Each function draws into the ``ax`` it is given (or a new figure) and returns it.
 """
@@ -8,8 +8,9 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from quadlib.course.experiments.beyond.budget import fitness_from_json
-from quadlib.course.experiments.beyond.stats import best_so_far, spread
+from quadlib.analysis.stats import spread
+from quadlib.evolution.history import best_so_far
+from quadlib.io import floats_from_json as fitness_from_json
 
 
 def curves_by_label(runs: list[dict]) -> dict[str, np.ndarray]:

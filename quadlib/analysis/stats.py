@@ -1,4 +1,6 @@
-"""Small statistics for comparing runs: ranks, Spearman's correlation, best-so-far curves.
+"""Small statistics for comparing runs: ranks, Spearman's correlation, spreads of curves, summaries.
+
+(The best-so-far curve of a run is ``quadlib.evolution.history.best_so_far``.)
 
 numpy only (no scipy in the course's environment). Non-finite values (a run that
 blew up gives NaN) rank as the worst, tied, the way the evolution engine ranks them.
@@ -7,8 +9,6 @@ blew up gives NaN) rank as the worst, tied, the way the evolution engine ranks t
 from __future__ import annotations
 
 import numpy as np
-
-from quadlib.evolution.history import best_so_far  # noqa: F401  (one definition, re-exported here)
 
 
 def _as_vector(values, name: str) -> np.ndarray:

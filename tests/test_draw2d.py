@@ -55,7 +55,7 @@ def test_a_foot_on_the_ground_is_outlined(rollout):
 
 
 def test_a_gif_has_one_frame_per_stride_of_samples(rollout):
-    data = draw2d.gif_bytes(rollout, fps=20, size=(160, 80))
+    data = draw2d.rollout_gif_bytes(rollout, fps=20, size=(160, 80))
     image = Image.open(io.BytesIO(data))
     stride = draw2d.frame_stride(rollout, fps=20)
     assert data[:6] == b"GIF89a" and image.size == (160, 80)
@@ -67,12 +67,12 @@ def test_gif_frames_play_in_real_time_by_default(rollout):
 
 
 def test_save_gif_writes_the_file(rollout, tmp_path):
-    path = draw2d.save_gif(rollout, tmp_path / "run" / "pacing.gif", size=(120, 60), start=400)
+    path = draw2d.save_rollout_gif(rollout, tmp_path / "run" / "pacing.gif", size=(120, 60), start=400)
     assert path.read_bytes()[:6] == b"GIF89a"
 
 
 def test_show_gif_gives_an_ipython_image(rollout):
-    image = draw2d.show_gif(rollout, size=(120, 60), start=400)
+    image = draw2d.show_rollout_gif(rollout, size=(120, 60), start=400)
     assert type(image).__name__ == "Image" and image.format == "gif"
 
 
@@ -97,7 +97,7 @@ def test_contact_intervals_are_the_runs_of_true():
 
 
 def test_footfalls_draw_one_row_per_leg(rollout):
-    ax = draw2d.plot_footfalls(rollout, ax=new_axes())
+    ax = draw2d.plot_footfall_steps(rollout, ax=new_axes())
     assert [t.get_text() for t in ax.get_yticklabels()] == ["LH", "LF", "RH", "RF"]
     assert len(ax.collections) == 4
 

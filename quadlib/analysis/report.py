@@ -13,10 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from quadlib.gait import LEGS
-from quadlib.analysis.coupling import PHASE_TOLERANCE_DEG, Coupling, GaitName, classify, coupling
+from quadlib.analysis.phases import PHASE_TOLERANCE_DEG, Coupling, GaitName, classify, coupling
 from quadlib.analysis.footfalls import rollout_duty_factors
 from quadlib.analysis.frequency import StrideFrequency, stride_frequency
-from quadlib.analysis.locomotion import GRAVITY, Locomotion, locomotion, torso_angles_deg
+from quadlib.analysis.motion import GRAVITY, Locomotion, locomotion, torso_angles_deg
 from quadlib.analysis.sampling import TRANSIENT_STEPS
 
 # gait -> (the paper's title, the pattern its name and description imply, the paper's words)

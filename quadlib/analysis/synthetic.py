@@ -15,7 +15,7 @@ from quadlib.gait import LEGS, GaitError, Gait
 from quadlib.body.morphology import PAPER_BODY
 from quadlib.rollout import Rollout
 
-TEXTBOOK_PHASES = {  # deg per leg LH, LF, RH, RF: the patterns of quadlib.analysis.coupling
+TEXTBOOK_PHASES = {  # deg per leg LH, LF, RH, RF: the patterns of quadlib.analysis.phases
     "pronk": (0.0, 0.0, 0.0, 0.0),
     "pace": (0.0, 0.0, 180.0, 180.0),
     "trot": (0.0, 180.0, 180.0, 0.0),

@@ -162,13 +162,13 @@ def _add_sensitivity(sub) -> None:
 
 
 def run_sensitivity(args) -> int:
-    from quadlib.course.experiments.sensitivity import format_summary, summarise, sweep
+    from quadlib.course.experiments.sensitivity import format_sweep, summarise, sweep
     out_file(args.out)
     results = sweep(args.gaits, args.n, args.kinds, args.scales, args.seed, args.workers,
                     progress=lambda m: print(m, flush=True))
     results = {"command": command_line(args), **results}
     args.out.write_text(json.dumps(results, indent=1) + "\n")
-    print(format_summary(summarise(results)))
+    print(format_sweep(summarise(results)))
     print(f"wrote {args.out} in {results['seconds']} s")
     return 0
 

@@ -211,7 +211,7 @@ def write_gif(rollout, path: Path) -> None:
     if rollout.frames:
         save_gif(rollout.frames, path, fps=frame_fps(rollout, GIF_FRAME_EVERY))
     elif rollout.world == "2d":
-        from quadlib.viz.draw2d import save_gif as save_gif2d
+        from quadlib.viz.draw2d import save_rollout_gif as save_gif2d
         save_gif2d(rollout, path)
 
 

@@ -11,7 +11,7 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from quadlib.analysis.coupling import PATTERNS, PHASE_TOLERANCE_DEG, Coupling, classify, wrap_deg
+from quadlib.analysis.phases import PATTERNS, PHASE_TOLERANCE_DEG, Coupling, classify, wrap_deg
 from quadlib.analysis.footfalls import contact_runs, duty_factors
 from quadlib.analysis.sampling import TRANSIENT_STEPS, warn_sampling
 from quadlib.gait import LEGS, GaitError

@@ -221,26 +221,26 @@ def frames(rollout, fps: float = 20.0, speed: float = 1.0, width: float = 1.0, s
     return out
 
 
-def gif_bytes(rollout, fps: float = 20.0, speed: float = 1.0, **frame_options) -> bytes:
+def rollout_gif_bytes(rollout, fps: float = 20.0, speed: float = 1.0, **frame_options) -> bytes:
     """An animated GIF of a 2D rollout (bytes), playing at ``speed`` x real time."""
     from quadlib.viz.render import gif_bytes as encode
 
     return encode(frames(rollout, fps=fps, speed=speed, **frame_options), fps=fps)
 
 
-def save_gif(rollout, path, fps: float = 20.0, **options) -> Path:
+def save_rollout_gif(rollout, path, fps: float = 20.0, **options) -> Path:
     """Write the GIF of a 2D rollout to ``path``; returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_bytes(gif_bytes(rollout, fps=fps, **options))
+    path.write_bytes(rollout_gif_bytes(rollout, fps=fps, **options))
     return path
 
 
-def show_gif(rollout, fps: float = 20.0, **options):
+def show_rollout_gif(rollout, fps: float = 20.0, **options):
     """An ``IPython.display.Image`` of the GIF, for the last line of a notebook cell."""
     from IPython.display import Image
 
-    return Image(data=gif_bytes(rollout, fps=fps, **options), format="gif")
+    return Image(data=rollout_gif_bytes(rollout, fps=fps, **options), format="gif")
 
 
 # -- stroboscope -------------------------------------------------------------------------------
@@ -300,7 +300,7 @@ def contact_intervals(times, down) -> list[tuple[float, float]]:
     return [(times[a], times[b - 1] - times[a] + dt) for a, b in contact_runs(down)]
 
 
-def plot_footfalls(rollout, start: int | None = None, stop: int | None = None, ax=None):
+def plot_footfall_steps(rollout, start: int | None = None, stop: int | None = None, ax=None):
     """Which feet touch the ground when: one bar per leg (LH, LF, RH, RF), dark where the foot is down.
 
     ``start``/``stop`` in simulation steps (default: the control phase). Works for 2D and 3D rollouts.

@@ -315,7 +315,7 @@ class TorqueReader:
     pymunk's public ``Constraint.impulse`` is the magnitude of the last step's
     impulse, so a torque is ``impulse / dt`` and its sign is not known
     (``signed`` False). The torques' one consumer, the power in
-    ``quadlib.analysis.locomotion``, takes ``abs(torque * velocity)``.
+    ``quadlib.analysis.motion``, takes ``abs(torque * velocity)``.
     """
 
     signed = False

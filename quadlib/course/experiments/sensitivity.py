@@ -177,7 +177,7 @@ def summarise(results: dict) -> list[dict]:
     return rows
 
 
-def format_summary(rows) -> str:
+def format_sweep(rows) -> str:
     """Distance (m) and fitness |x| - |y| (m): the unperturbed value, then 10th, 50th, 90th percentiles."""
     header = (f"{'gait':11}{'kind':9}{'scale':>6}{'n':>4} | {'distance: ref':>13}{'p10':>7}{'p50':>7}{'p90':>7} | "
               f"{'|x|-|y|: ref':>12}{'p10':>7}{'p50':>7}{'p90':>7} | same name")

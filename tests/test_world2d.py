@@ -9,7 +9,9 @@ import sys
 import numpy as np
 import pytest
 
-from quadlib import Gait, GaitError, load_gait
+from quadlib.errors import PhysicsError, ConfigError
+
+from quadlib import Gait, load_gait
 from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_BODY
 from quadlib.worlds.walker2d import BODY_NAMES, WALKER_GROUP, leg_layout, torso_moment
 from quadlib.worlds.world2d import EPISODE_STEPS, SETTLE_STEPS, Physics2D, World2D, pitch_quaternion, simulate2d
@@ -263,7 +265,7 @@ def test_boogie_nets_near_zero_as_in_3d(world):
     (lambda w: w.final_position("gallop"), "unknown gait 'gallop'"),
 ])
 def test_bad_run_arguments_are_named(world, call, message):
-    with pytest.raises(GaitError, match=message):
+    with pytest.raises((GaitError, PhysicsError), match=message):
         call(world)
 
 
@@ -275,7 +277,7 @@ def test_bad_run_arguments_are_named(world, call, message):
     (dict(physics=Physics2D), "physics must be a Physics2D"),
 ])
 def test_bad_world_arguments_are_named(kwargs, message):
-    with pytest.raises(GaitError, match=message):
+    with pytest.raises(ConfigError, match=message):
         World2D(**kwargs)
 
 
@@ -287,7 +289,7 @@ def test_bad_world_arguments_are_named(kwargs, message):
     ("position_gain", 0.0, "position_gain must be in"),
 ])
 def test_bad_physics_is_named(field, value, message):
-    with pytest.raises(GaitError, match=message):
+    with pytest.raises(PhysicsError, match=message):
         Physics2D(**{field: value})
 
 

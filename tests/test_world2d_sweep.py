@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from quadlib import GaitError, load_gait
+from quadlib.errors import ConfigError
+
+from quadlib import load_gait
 from quadlib.course.experiments.sweep2d import Sweep, load_sweep, plot_sweep, sweep_force_frequency
 from quadlib.worlds.world2d import World2D
 
@@ -40,7 +42,7 @@ def test_the_median_over_forces_gives_one_distance_per_frequency_from_the_strong
 
 
 def test_the_median_over_forces_names_a_min_force_above_the_grid(small):
-    with pytest.raises(GaitError, match="min_force=99 N\\*m is above every force"):
+    with pytest.raises(ConfigError, match="min_force=99 N\\*m is above every force"):
         small.median_over_forces(min_force=99)
 
 
@@ -75,6 +77,6 @@ def test_the_heat_map_marks_the_published_gait(small):
     (dict(forces=[1.0], frequencies=[float("nan")]), "frequencies must be a non-empty list of finite numbers"),
 ])
 def test_bad_grids_are_named(kwargs, message):
-    with pytest.raises(GaitError, match=message):
+    with pytest.raises(ConfigError, match=message):
         sweep_force_frequency("trot", steps=STEPS, **kwargs)
 

@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
+from quadlib.errors import PhysicsError
+
 from quadlib.worlds._pybullet import p
-from quadlib.gait import GaitError, load_gait
+from quadlib.gait import load_gait
 from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_INDEX_OF_URDF_JOINT
 from quadlib.worlds.world3d import Physics, World3D, simulate
 
@@ -112,7 +114,7 @@ def test_frames_render_headless_at_the_asked_rate(world):
 
 
 def test_too_few_steps_is_a_clear_error(world):
-    with pytest.raises(GaitError, match="steps must be a whole number >= settle_steps"):
+    with pytest.raises(PhysicsError, match="steps must be a whole number >= settle_steps"):
         world.final_position("trot", steps=100)
 
 
@@ -125,5 +127,5 @@ def test_physics_settings_change_the_outcome_and_bad_values_are_named():
     base = simulate("trot", steps=SHORT).final_position
     icy = simulate("trot", steps=SHORT, physics=Physics(ground_friction=0.2)).final_position
     assert not np.allclose(base, icy)
-    with pytest.raises(GaitError, match="physics.time_step"):
+    with pytest.raises(PhysicsError, match="physics.time_step"):
         Physics(time_step=0)

@@ -66,7 +66,8 @@ from dataclasses import dataclass
 import numpy as np
 import pymunk
 
-from quadlib.gait import JOINT_NAMES, LEGS, GaitError
+from quadlib.errors import ConfigError, PhysicsError
+from quadlib.gait import JOINT_NAMES, LEGS
 from quadlib.body.morphology import Morphology
 from quadlib.worlds._pymunk import StateReader
 from quadlib.worlds.episode import PLANE_FRICTION
@@ -85,7 +86,7 @@ PARENT_ROWS = (0, 1, 0, 3, 0, 5, 0, 7)  # per joint, its parent's row in BODY_NA
 def servo_error_bias(position_gain: float, dt: float) -> float:
     """The ``error_bias`` that makes a Chipmunk joint correct ``position_gain`` of its error per step."""
     if not 0 < position_gain <= 1:
-        raise GaitError(f"position_gain must be in (0, 1], got {position_gain!r}")
+        raise PhysicsError(f"position_gain must be in (0, 1], got {position_gain!r}")
     return (1.0 - position_gain) ** (1.0 / dt) if position_gain < 1 else 0.0
 
 
@@ -255,7 +256,7 @@ def build_walker(morphology: Morphology, physics) -> Walker2D:
     ``physics`` is a ``quadlib.worlds.world2d.Physics2D`` (gravity, friction, solver settings).
     """
     if not isinstance(morphology, Morphology):
-        raise GaitError(f"morphology must be a quadlib.body.morphology.Morphology, got {type(morphology).__name__}")
+        raise ConfigError(f"morphology must be a quadlib.body.morphology.Morphology, got {type(morphology).__name__}")
     space = pymunk.Space()
     space.gravity = (0.0, physics.gravity)
     space.iterations = physics.iterations

@@ -60,7 +60,8 @@ from typing import Mapping
 
 import numpy as np
 
-from quadlib.gait import Gait, GaitError, as_gait
+from quadlib.errors import ConfigError, PhysicsError
+from quadlib.gait import Gait, as_gait
 from quadlib.body.morphology import PAPER_BODY, Morphology
 from quadlib.rollout import Rollout
 from quadlib.worlds._pymunk import Loop
@@ -110,19 +111,19 @@ class Physics2D:
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, numbers.Real) or math.isnan(value):
-                raise GaitError(f"physics2d.{f.name} must be a number, got {value!r}")
+                raise PhysicsError(f"physics2d.{f.name} must be a number, got {value!r}")
             if f.name in positive and not value > 0:
-                raise GaitError(f"physics2d.{f.name} must be > 0, got {value!r}")
+                raise PhysicsError(f"physics2d.{f.name} must be > 0, got {value!r}")
         if not math.isfinite(self.time_step):
-            raise GaitError(f"physics2d.time_step must be finite, got {self.time_step!r}")
+            raise PhysicsError(f"physics2d.time_step must be finite, got {self.time_step!r}")
         if int(self.iterations) != self.iterations or self.iterations < 1:
-            raise GaitError(f"physics2d.iterations must be a whole number >= 1, got {self.iterations!r}")
+            raise PhysicsError(f"physics2d.iterations must be a whole number >= 1, got {self.iterations!r}")
         for name in ("ground_friction", "collision_slop"):
             if not 0 <= getattr(self, name) < math.inf:
-                raise GaitError(f"physics2d.{name} must be >= 0 and finite, got {getattr(self, name)!r}")
+                raise PhysicsError(f"physics2d.{name} must be >= 0 and finite, got {getattr(self, name)!r}")
         for name in ("collision_bias", "damping"):
             if not 0 <= getattr(self, name) <= 1:
-                raise GaitError(f"physics2d.{name} is a fraction in [0, 1], got {getattr(self, name)!r}")
+                raise PhysicsError(f"physics2d.{name} is a fraction in [0, 1], got {getattr(self, name)!r}")
         servo_error_bias(self.position_gain, self.time_step)  # checks the gain's range
         object.__setattr__(self, "iterations", int(self.iterations))
 
@@ -139,10 +140,10 @@ def _as_physics(physics) -> Physics2D:
     if isinstance(physics, Mapping):
         unknown = sorted(set(physics) - {f.name for f in fields(Physics2D)})
         if unknown:
-            raise GaitError(f"unknown physics2d field(s) {unknown}; fields are "
+            raise PhysicsError(f"unknown physics2d field(s) {unknown}; fields are "
                             f"{[f.name for f in fields(Physics2D)]}")
         return Physics2D(**physics)
-    raise GaitError(f"physics must be a Physics2D or a dict of its fields, got {type(physics).__name__}")
+    raise PhysicsError(f"physics must be a Physics2D or a dict of its fields, got {type(physics).__name__}")
 
 
 def _as_morphology(morphology) -> Morphology:
@@ -152,8 +153,8 @@ def _as_morphology(morphology) -> Morphology:
         try:
             return Morphology(**morphology)
         except TypeError as exc:
-            raise GaitError(f"bad morphology fields: {exc}") from None
-    raise GaitError(f"morphology must be a Morphology or a dict of its fields, got {type(morphology).__name__}")
+            raise ConfigError(f"bad morphology fields: {exc}") from None
+    raise ConfigError(f"morphology must be a Morphology or a dict of its fields, got {type(morphology).__name__}")
 
 
 class World2D:
@@ -172,7 +173,7 @@ class World2D:
 
     def __init__(self, morphology=PAPER_BODY, settle_steps: int = SETTLE_STEPS, physics=PAPER_PHYSICS2D):
         if isinstance(settle_steps, bool) or int(settle_steps) != settle_steps or settle_steps < 0:
-            raise GaitError(f"settle_steps must be a whole number >= 0, got {settle_steps!r}")
+            raise PhysicsError(f"settle_steps must be a whole number >= 0, got {settle_steps!r}")
         self.morphology = _as_morphology(morphology)
         self.settle_steps = int(settle_steps)
         self.physics = _as_physics(physics)
@@ -202,7 +203,7 @@ class World2D:
 
     def _phases(self, gait: Gait, steps) -> list:
         if isinstance(steps, bool) or int(steps) != steps or steps < self.settle_steps:
-            raise GaitError(f"steps must be a whole number >= settle_steps ({self.settle_steps}), got {steps!r}")
+            raise PhysicsError(f"steps must be a whole number >= settle_steps ({self.settle_steps}), got {steps!r}")
         # servo phase = -target: pymunk's angles are counter-clockwise, pybullet's about +y
         return (-gait.targets(np.arange(int(steps) - self.settle_steps))).tolist()
 
@@ -225,7 +226,7 @@ class World2D:
         """
         gait = as_gait(gait)
         if isinstance(sample_every, bool) or int(sample_every) != sample_every or sample_every < 1:
-            raise GaitError(f"sample_every must be a whole number >= 1, got {sample_every!r}")
+            raise PhysicsError(f"sample_every must be a whole number >= 1, got {sample_every!r}")
         sample_every = int(sample_every)
         phases = self._phases(gait, steps)
         walker = self.settled()

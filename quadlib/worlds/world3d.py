@@ -48,7 +48,8 @@ import numpy as np
 from quadlib.worlds._pybullet import p
 from quadlib.worlds._silence import silenced
 from quadlib.worlds.episode import EPISODE_STEPS, GRAVITY, SETTLE_STEPS, TIME_STEP
-from quadlib.gait import Gait, GaitError, N_JOINTS, as_gait
+from quadlib.errors import PhysicsError
+from quadlib.gait import Gait, N_JOINTS, as_gait
 from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, Morphology, URDF_LEG_ORDER
 from quadlib.io import shipped
 from quadlib.rollout import Rollout
@@ -77,11 +78,11 @@ class Physics:
 
     def __post_init__(self):
         if not (np.isfinite(self.time_step) and self.time_step > 0):
-            raise GaitError(f"physics.time_step must be a positive number of seconds, got {self.time_step!r}")
+            raise PhysicsError(f"physics.time_step must be a positive number of seconds, got {self.time_step!r}")
         if self.solver_iterations is not None and int(self.solver_iterations) < 1:
-            raise GaitError(f"physics.solver_iterations must be >= 1, got {self.solver_iterations!r}")
+            raise PhysicsError(f"physics.solver_iterations must be >= 1, got {self.solver_iterations!r}")
         if self.ground_friction is not None and not self.ground_friction >= 0:
-            raise GaitError(f"physics.ground_friction must be >= 0, got {self.ground_friction!r}")
+            raise PhysicsError(f"physics.ground_friction must be >= 0, got {self.ground_friction!r}")
 
 
 PAPER_PHYSICS = Physics()
@@ -101,7 +102,7 @@ class World3D:
     def __init__(self, morphology: Morphology = PAPER_BODY, settle_steps: int = SETTLE_STEPS,
                  physics: Physics = PAPER_PHYSICS):
         if isinstance(settle_steps, bool) or int(settle_steps) != settle_steps or settle_steps < 0:
-            raise GaitError(f"settle_steps must be a whole number >= 0, got {settle_steps!r}")
+            raise PhysicsError(f"settle_steps must be a whole number >= 0, got {settle_steps!r}")
         self.morphology = morphology
         self.settle_steps = int(settle_steps)
         self.physics = physics
@@ -172,7 +173,7 @@ class World3D:
     # -- running -----------------------------------------------------------------------
     def _control_rows(self, gait: Gait, steps: int) -> list:
         if int(steps) != steps or steps < self.settle_steps:
-            raise GaitError(f"steps must be a whole number >= settle_steps ({self.settle_steps}), got {steps!r}")
+            raise PhysicsError(f"steps must be a whole number >= settle_steps ({self.settle_steps}), got {steps!r}")
         targets = gait.targets(np.arange(int(steps) - self.settle_steps))
         return targets[:, _URDF_COLUMNS].tolist()
 
@@ -201,9 +202,9 @@ class World3D:
         """
         gait = as_gait(gait)
         if int(sample_every) != sample_every or sample_every < 1:
-            raise GaitError(f"sample_every must be a whole number >= 1, got {sample_every!r}")
+            raise PhysicsError(f"sample_every must be a whole number >= 1, got {sample_every!r}")
         if frame_every is not None and (int(frame_every) != frame_every or frame_every < 1):
-            raise GaitError(f"frame_every must be a whole number >= 1, got {frame_every!r}")
+            raise PhysicsError(f"frame_every must be a whole number >= 1, got {frame_every!r}")
         rows = self._control_rows(gait, steps)
         self._reset()
         if frame_every is not None and camera is None:

@@ -23,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from quadlib.evolution.evaluators import make_evaluator
-from quadlib.gait import Gait, GaitError, as_gait, gene_index
+from quadlib.errors import ConfigError, ResultError
+from quadlib.gait import Gait, as_gait, gene_index
 from quadlib.io import saved_json_text
 from quadlib.worlds.episode import EPISODE_STEPS, TIME_STEP
 from quadlib.worlds.world2d import World2D
@@ -59,7 +60,7 @@ class Sweep:
         """Each frequency's median distance |x| (m) over the forces >= ``min_force`` (N*m): one per row."""
         strong = self.forces >= min_force
         if not strong.any():
-            raise GaitError(f"min_force={min_force} N*m is above every force of the sweep "
+            raise ConfigError(f"min_force={min_force} N*m is above every force of the sweep "
                             f"(largest {self.forces.max():g} N*m)")
         return np.nanmedian(self.distance[:, strong], axis=1)
 
@@ -87,14 +88,14 @@ def load_sweep(name_or_path) -> Sweep:
     text = saved_json_text(name_or_path, "results")
     if text is None:
         path = Path(name_or_path)
-        raise GaitError(f"no saved sweep {name_or_path!r} (looked for {path} and data/results/{path.stem}.json)")
+        raise ResultError(f"no saved sweep {name_or_path!r} (looked for {path} and data/results/{path.stem}.json)")
     return Sweep.from_dict(json.loads(text))
 
 
 def _grid(values, label: str) -> np.ndarray:
     arr = np.asarray(values, dtype=float).reshape(-1)
     if arr.size == 0 or not np.isfinite(arr).all():
-        raise GaitError(f"{label} must be a non-empty list of finite numbers")
+        raise ConfigError(f"{label} must be a non-empty list of finite numbers")
     return arr
 
 
@@ -130,7 +131,7 @@ def sweep_force_frequency(gait, forces, frequencies, world=None, steps: int = EP
     gait = as_gait(gait)
     forces, frequencies = _grid(forces, "forces"), _grid(frequencies, "frequencies")
     if (forces < 0).any():
-        raise GaitError("forces must be >= 0 N*m")
+        raise ConfigError("forces must be >= 0 N*m")
     task = FinalX(World2D() if world is None else world, int(steps))
     started = time.perf_counter()
     rows = grid_genomes(gait, forces, frequencies).reshape(len(frequencies), len(forces), -1)

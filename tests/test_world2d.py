@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from quadlib.errors import PhysicsError, ConfigError
+from quadlib.errors import ConfigError, GaitError, PhysicsError
 
 from quadlib import Gait, load_gait
 from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_BODY

@@ -6,6 +6,7 @@ import pytest
 from quadlib.errors import PhysicsError
 
 from quadlib.worlds._pybullet import p
+from quadlib.bounds import GeneBounds
 from quadlib.gait import load_gait
 from quadlib.body.morphology import CONVENTIONAL_BODY, PAPER_INDEX_OF_URDF_JOINT
 from quadlib.worlds.world3d import Physics, World3D, simulate
@@ -129,3 +130,13 @@ def test_physics_settings_change_the_outcome_and_bad_values_are_named():
     assert not np.allclose(base, icy)
     with pytest.raises(PhysicsError, match="physics.time_step"):
         Physics(time_step=0)
+
+
+def test_the_fast_path_skips_visual_shapes_and_keeps_every_bit():
+    """final_position loads the body without its visual shapes (only the camera needs them)."""
+    genomes = GeneBounds.paper(0.12).sample(np.random.default_rng(3), 3)
+    with World3D() as world:
+        for genome in genomes:
+            fast = world.final_position(genome, steps=SHORT)
+            recorded = world.rollout(genome, steps=SHORT, sample_every=SHORT).final_position
+            assert fast.tobytes() == recorded.tobytes()

@@ -118,8 +118,12 @@ class World3D:
         self._reset()  # built and settled now, so that ``body`` and ``plane`` can be inspected
 
     # -- building --------------------------------------------------------------------
-    def _reset(self):
-        """An empty world, then plane, body and the settle steps: the start of every run."""
+    def _reset(self, visuals: bool = True):
+        """An empty world, then plane, body and the settle steps: the start of every run.
+
+        ``visuals=False`` (the evaluation fast path) skips the URDF's visual shapes: only the
+        camera sees them, and the physics is the same to the bit (tested).
+        """
         client = self._client
         if client is None:
             raise RuntimeError("this World3D is closed")
@@ -135,7 +139,8 @@ class World3D:
         if self.physics.ground_friction is not None:
             p.changeDynamics(self.plane, -1, lateralFriction=self.physics.ground_friction, physicsClientId=client)
         with silenced():
-            self.body = p.loadURDF(self._urdf_path, SPAWN_POSITION, physicsClientId=client)
+            flags = 0 if visuals else p.URDF_IGNORE_VISUAL_SHAPES
+            self.body = p.loadURDF(self._urdf_path, SPAWN_POSITION, flags=flags, physicsClientId=client)
         step = p.stepSimulation
         for _ in range(self.settle_steps):
             step(physicsClientId=client)
@@ -181,7 +186,7 @@ class World3D:
         """Run a gait and return only the torso's final (x, y, z), m: the evaluation fast path."""
         gait = as_gait(gait)
         rows = self._control_rows(gait, steps)
-        self._reset()
+        self._reset(visuals=False)
         client, body = self._client, self.body
         forces = [gait.force] * N_JOINTS
         control, step = p.setJointMotorControlArray, p.stepSimulation

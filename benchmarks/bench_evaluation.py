@@ -162,6 +162,25 @@ def _wrapper_cost(calls: int = 50_000) -> float:
     return max(0.0, (time.perf_counter() - started - bare) / calls)
 
 
+def _time_evaluations(generations: int, inside: dict) -> float:
+    """Wall time of ``generations`` x 30 evaluations in this process, the pybullet calls named in ``inside``
+    ({name: [seconds, calls]}) timed into it. The client is made first, once, as in every worker."""
+    batch = genomes()
+    cached_world(SPEC)
+    real = {name: getattr(p, name) for name in inside}
+    for name in inside:
+        setattr(p, name, _timed_calls(real[name], inside[name]))
+    try:
+        started = time.perf_counter()
+        for _ in range(generations):
+            for g in batch:
+                fitness_of(SPEC, g)
+        return time.perf_counter() - started
+    finally:
+        for name in inside:
+            setattr(p, name, real[name])
+
+
 def bench_step_share(generations: int) -> dict:
     """Time inside ``stepSimulation`` (settle and control steps) over all of ``fitness_of``'s, one process.
 
@@ -169,20 +188,11 @@ def bench_step_share(generations: int) -> dict:
     cost per step (two clock reads, a Python call; measured around a no-op) is taken out of the total
     for ``share``; ``share_raw`` leaves it in.
     """
-    batch = genomes()
-    cached_world(SPEC)  # the client is made once per process, as in every worker (each run resets it)
-    inside, real_step = [0.0, 0], p.stepSimulation
-    p.stepSimulation = _timed_calls(real_step, inside)
-    try:
-        started = time.perf_counter()
-        for _ in range(generations):
-            for g in batch:
-                fitness_of(SPEC, g)
-        total = time.perf_counter() - started
-    finally:
-        p.stepSimulation = real_step
+    inside = {"stepSimulation": [0.0, 0]}
+    total = _time_evaluations(generations, inside)
+    inside = inside["stepSimulation"]
     overhead = _wrapper_cost() * inside[1]
-    return {"evaluations": generations * len(batch), "total_s": total, "step_s": inside[0],
+    return {"evaluations": generations * N_GENOMES, "total_s": total, "step_s": inside[0],
             "wrapper_s": overhead, "share": inside[0] / (total - overhead), "share_raw": inside[0] / total}
 
 
@@ -192,24 +202,11 @@ _CALLS = ("stepSimulation", "setJointMotorControlArray", "loadURDF", "resetSimul
 
 def bench_call_shares(generations: int) -> dict:
     """Share of ``fitness_of``'s wall time in each pybullet call it makes (the rest: Python), one process."""
-    batch = genomes()
-    cached_world(SPEC)
     inside = {name: [0.0, 0] for name in _CALLS}
-    real = {name: getattr(p, name) for name in _CALLS}
-    for name in _CALLS:
-        setattr(p, name, _timed_calls(real[name], inside[name]))
-    try:
-        started = time.perf_counter()
-        for _ in range(generations):
-            for g in batch:
-                fitness_of(SPEC, g)
-        total = time.perf_counter() - started
-    finally:
-        for name in _CALLS:
-            setattr(p, name, real[name])
+    total = _time_evaluations(generations, inside)
     total -= _wrapper_cost() * sum(calls for _, calls in inside.values())
     shares = {name: seconds / total for name, (seconds, _) in inside.items()}
-    return {"evaluations": generations * len(batch), **shares, "python": 1 - sum(shares.values())}
+    return {"evaluations": generations * N_GENOMES, **shares, "python": 1 - sum(shares.values())}
 
 
 def bench_speedup(generations: int, workers: int = 2) -> dict:

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
-from quadlib.course.experiments.ga_baseline import (best_so_far, compare_with_random, ga_evaluations, history_curves,
+from quadlib.course.experiments.ga_baseline import (compare_with_random, ga_evaluations, history_curves,
                                                     late_means, random_search, standing_at, winners)
 from quadlib.errors import ConfigError
+from quadlib.evolution.history import best_so_far
 
 SPHERE = WorldSpec("sphere")
 

@@ -10,14 +10,14 @@ import numpy as np
 
 from quadlib.analysis.stats import spread
 from quadlib.evolution.history import best_so_far
-from quadlib.io import floats_from_json as fitness_from_json
+from quadlib.io import floats_from_json
 
 
 def curves_by_label(runs: list[dict]) -> dict[str, np.ndarray]:
     """Best-so-far curves of saved runs grouped by label: {label: (seeds, evaluations)}."""
     out: dict[str, list] = {}
     for run in runs:
-        out.setdefault(run["label"], []).append(best_so_far(fitness_from_json(run["fitness"])))
+        out.setdefault(run["label"], []).append(best_so_far(floats_from_json(run["fitness"])))
     return {label: np.array(curves) for label, curves in out.items()}
 
 

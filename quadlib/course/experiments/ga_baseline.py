@@ -31,7 +31,6 @@ import numpy as np
 from quadlib.bounds import GeneBounds
 from quadlib.errors import ConfigError
 from quadlib.evolution import GAConfig, Limits, RandomSearch, Run, WorldSpec, drive, make_evaluator
-from quadlib.evolution.history import best_so_far  # noqa: F401  (one definition, re-exported here)
 from quadlib.evolution.methods import at_equal_evaluations
 from quadlib.io import json_float, saved_json_text
 

@@ -13,7 +13,7 @@
 Run the long experiments with ``quadlib beyond <experiment> --out FILE``.
 """
 
-from quadlib.course.experiments.beyond.budget import BudgetRun, run_budget
+from quadlib.course.experiments.beyond.budget import run_budget
 from quadlib.course.experiments.beyond.coevolve import (BODY_GENE_NAMES, BODY_GENES, COEVOLUTION_GENE_NAMES, CoevolutionTask, coevolution_bounds,
                        decode, decode_body, encode, encode_body)
 from quadlib.course.experiments.beyond.compare import CMAES, RandomSearch, make_optimizer
@@ -23,7 +23,7 @@ from quadlib.course.experiments.beyond.robust import NOMINAL, Perturbation, Robu
 from quadlib.analysis.stats import rankdata, spearman
 from quadlib.evolution.history import best_so_far
 
-__all__ = ["BODY_GENES", "BODY_GENE_NAMES", "BudgetRun", "CMAES", "COEVOLUTION_GENE_NAMES", "CoevolutionTask",
+__all__ = ["BODY_GENES", "BODY_GENE_NAMES", "CMAES", "COEVOLUTION_GENE_NAMES", "CoevolutionTask",
            "Fidelity", "NOMINAL", "Perturbation", "RandomSearch", "RobustTask", "best_so_far",
            "coevolution_bounds", "decode", "decode_body", "draw_perturbations", "encode", "encode_body",
            "load_result", "make_optimizer", "rankdata", "run_budget", "spearman"]

@@ -1,7 +1,7 @@
 """Run any ask/tell optimiser for a fixed number of evaluations: the engine's one driver with a budget.
 
 ``run_budget(optimizer, evaluator, budget, ...)`` is ``quadlib.evolution.drive``
-with ``Limits(evaluations=budget)``; its result (``BudgetRun``, the engine's
+with ``Limits(evaluations=budget)``; its result (the engine's
 ``Run``) holds every evaluation's fitness in order. Comparing methods "at equal
 evaluations" means counting simulations, not generations: the GA does not
 re-simulate its 2 elites (28 new genomes a generation after the first 30),
@@ -15,9 +15,6 @@ from __future__ import annotations
 import sys
 
 from quadlib.evolution.driver import Limits, Run, drive
-from quadlib.io import floats_from_json as fitness_from_json  # noqa: F401  (the name plots and report import)
-
-BudgetRun = Run  # the name older code imports
 
 
 def run_budget(optimizer, evaluator, budget: int, label: str = "", seed=None, stream=sys.stdout,

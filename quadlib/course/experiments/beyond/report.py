@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from quadlib.io import floats_from_json as fitness_from_json
+from quadlib.io import floats_from_json
 from quadlib.viz.experiment_plots import curves_by_label
 
 
@@ -71,4 +71,4 @@ def best_of(result: dict, label: str) -> dict:
 
 def final_bests(result: dict, label: str) -> np.ndarray:
     """Each seed's best fitness for one label."""
-    return np.array([np.nanmax(fitness_from_json(r["fitness"])) for r in result["runs"] if r["label"] == label])
+    return np.array([np.nanmax(floats_from_json(r["fitness"])) for r in result["runs"] if r["label"] == label])

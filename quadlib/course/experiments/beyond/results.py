@@ -42,7 +42,7 @@ def machine() -> dict:
 def save_result(path, name: str, command: str, result: dict, elapsed_s: float) -> dict:
     """Write ``result`` with its provenance as plain JSON (no NaN: written as null)."""
     from quadlib import __version__
-    from quadlib.evolution.checkpoint import write_json_atomic
+    from quadlib.io import write_json_atomic
 
     data = {"experiment": name, "command": command, "elapsed_s": round(elapsed_s, 1), "machine": machine(),
             "quadlib_version": __version__, **result}

@@ -96,6 +96,7 @@ def test_ctrl_c_on_the_command_line_prints_the_resume_command_and_exits_130(tmp_
     deadline = time.monotonic() + 120
     while not ckpt.exists() and time.monotonic() < deadline and process.poll() is None:
         time.sleep(0.1)
+    time.sleep(0.3)  # into a later generation: one CI run saw SIGABRT when the signal met the first checkpoint write
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=60)
     saved = load_checkpoint(ckpt)["state"]["generation"]

@@ -8,12 +8,15 @@ few long single-process computations named in ``LONG_FIXTURES`` and ``LONG_TESTS
 """
 
 import inspect
+import os
 import re
 from collections import defaultdict
 
 import pytest
 
 NOTEBOOK_BUDGET_S = 120.0
+# nbval keeps no widget state: the notebooks' sliders show their static figure (quadlib.course.widgets)
+os.environ.setdefault("QUADLIB_STATIC_WIDGETS", "1")
 _notebook_seconds: dict[str, float] = defaultdict(float)
 
 # What, in a test's source, means "this starts processes": subprocess CLIs, pools, Dask clusters.

@@ -8,6 +8,9 @@ notebook.
 
 from __future__ import annotations
 
+import contextlib
+import io
+
 
 class Report:
     """Collects the outcome of one exercise's checks and prints them."""
@@ -59,3 +62,25 @@ def check_function(title: str, fn, signature: str, make_body) -> bool:
         return run_check(title, lambda report: report.fail(
             f"pass the function itself, {signature}, not {type(fn).__name__}."))
     return run_check(title, make_body(fn))
+
+
+def yours_or_reference(name: str, fn, reference, check):
+    """The function the cells below an exercise use: the student's ``fn`` once ``check(fn)`` passes, else ``reference``.
+
+    ``check`` is the exercise's self-check (it prints a report and returns True when all
+    passes); here it runs quietly, and one line says which implementation the notebook goes on
+    with. So a student edition left untouched (its stubs return ``None``) still runs top to
+    bottom, on the reference implementation, and says so.
+    """
+    quiet = io.StringIO()
+    with contextlib.redirect_stdout(quiet):
+        try:
+            ok = callable(fn) and bool(check(fn))
+        except Exception:  # a check never raises; a crashing student function just fails it
+            ok = False
+    if ok:
+        print(f"{name}: your implementation passes its checks; the cells below use it.")
+        return fn
+    print(f"{name}: your implementation is not finished (or fails its checks), so the cells below use "
+          f"the reference implementation. Run the check cell above to see what is missing.")
+    return reference

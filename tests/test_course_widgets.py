@@ -75,3 +75,27 @@ def test_a_crashing_exercise_falls_back_without_raising():
         raise ZeroDivisionError
 
     assert yours_or_reference("square", broken, "reference", lambda fn: fn(3) == 9) == "reference"
+
+
+def test_require_is_silent_when_the_check_passes(capsys):
+    from quadlib.course.selfcheck import require
+
+    def check(fn):
+        print("all checks passed")
+        return fn(3) == 9
+
+    require(check, lambda x: x * x)
+    assert capsys.readouterr().out == ""
+
+
+def test_require_raises_with_the_checks_report_when_it_fails():
+    import pytest
+
+    from quadlib.course.selfcheck import require
+
+    def check(fn):
+        print("square: not yet. - square(3) should be 9")
+        return fn(3) == 9
+
+    with pytest.raises(AssertionError, match="square\\(3\\) should be 9"):
+        require(check, lambda x: x + 1)

@@ -84,3 +84,16 @@ def yours_or_reference(name: str, fn, reference, check):
     print(f"{name}: your implementation is not finished (or fails its checks), so the cells below use "
           f"the reference implementation. Run the check cell above to see what is missing.")
     return reference
+
+
+def require(check, fn, *args, **kwargs) -> None:
+    """Run ``check(fn, ...)`` silently; raise ``AssertionError`` carrying its report when it fails.
+
+    The graded test cells use this form: an otter test case must print nothing when it passes
+    (its doctest expects no output), and a failing one shows the check's teaching messages.
+    """
+    report = io.StringIO()
+    with contextlib.redirect_stdout(report):
+        ok = bool(check(fn, *args, **kwargs))
+    if not ok:
+        raise AssertionError("\n" + report.getvalue().rstrip())

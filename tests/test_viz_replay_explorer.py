@@ -13,7 +13,7 @@ from quadlib.errors import ResultError  # noqa: E402
 from quadlib.evolution import load_result  # noqa: E402
 from quadlib.gait import Gait, as_gait  # noqa: E402
 from quadlib.rollout import Rollout  # noqa: E402
-from quadlib.viz.replay_explorer import GenerationReplay  # noqa: E402
+from quadlib.viz.replay_explorer import GenerationReplay, RunReplays  # noqa: E402
 
 WORLD = {"world": "3d", "steps": 2500, "fitness": "abs_x_minus_abs_y", "morphology": None, "options": {}}
 
@@ -138,3 +138,25 @@ def test_a_saved_run_replays_its_champion_at_its_saved_fitness():
         assert replay.score(replay.rollout(replay.champion(last))) == run.history[-1]["best_fitness"]
     finally:
         replay.close()
+
+
+def test_several_runs_share_one_world_and_the_known_rollouts():
+    world = CountingWorld()
+    replays = RunReplays({"a": fake_run((1.0, 2.0)), "b": fake_run((3.0, 4.0, 5.0))}, world=world,
+                         known=[fake_rollout(genome(2.0))])
+    replays("a", 1)
+    replays("b", 1)
+    assert world.replayed == [4.0]
+    assert replays.labels == ["a", "b"] and replays.last_shared_generation == 1
+
+
+def test_a_run_that_is_not_there_is_named_with_the_ones_that_are():
+    with pytest.raises(ResultError, match="no saved run 'c'; the runs are a, b"):
+        RunReplays({"a": fake_run(), "b": fake_run()}, world=CountingWorld())("c", 0)
+
+
+def test_runs_of_different_bodies_are_refused():
+    other = fake_run()
+    other.config["world"]["morphology"] = {"torso_mass": 2.0}
+    with pytest.raises(ResultError, match="different worlds or bodies"):
+        RunReplays({"a": fake_run(), "b": other})

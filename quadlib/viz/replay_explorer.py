@@ -9,7 +9,8 @@ the run's own world (``result.config["world"]``: its steps and body) and drawn:
 - right, the top view of the chosen champion's torso path beside the reference's.
 
 ``GenerationReplay(result, reference=trot)`` is a callable, ``replay(generation) -> Figure``,
-for ``quadlib.course.widgets.explore``. It keeps one world for all its draws, records a
+for ``quadlib.course.widgets.explore``; ``RunReplays({label: result}, ...)`` is the same over
+several runs of one world, ``replays(run, generation)``, for a run Choice beside the slider. It keeps one world for all its draws, records a
 sample every ``sample_every`` steps (10: 0.04 s, plenty for a path) and caches each
 champion's rollout by its genome: consecutive generations often share their best (the
 elites carry it over), and moving the slider back costs nothing. One draw of a new
@@ -41,12 +42,12 @@ class GenerationReplay:
     known: rollouts already made in the run's world (its steps; e.g. the last champion's and the
     reference's, replayed for something else): drawn instead of replayed. world: the world to
     replay in (anything with ``rollout(gait, steps, sample_every)``); default: built from the
-    run's spec on the first replay, freed by ``close()``.
+    run's spec on the first replay, freed by ``close()``. label: the run's name in the titles.
     """
 
     def __init__(self, result, reference=None, reference_label: str | None = None, sample_every: int = 10,
-                 known=(), world=None):
-        self.result = result
+                 known=(), world=None, label: str = "the run"):
+        self.result, self.label = result, label
         self.history = list(result.history)
         if not self.history or any("best_genome" not in row for row in self.history):
             raise ResultError("the run's history has no best_genome per generation: nothing to replay")
@@ -121,7 +122,7 @@ class GenerationReplay:
                 label=f"generation {generation}: {best:.2f}")
         ax.axvline(generation, color=GA_COLOR, alpha=0.4)
         ax.legend(loc="lower right", fontsize="small")
-        ax.set_title(f"the run, {len(self.history)} generations")
+        ax.set_title(f"{self.label}, {len(self.history)} generations")
 
     def _draw_paths(self, ax, generation: int, run, reference) -> None:
         paths = [(run, f"best of generation {generation}: {self.score(run):.2f} m", GA_COLOR)]
@@ -142,3 +143,59 @@ class GenerationReplay:
         if self._own_world and self._world is not None and hasattr(self._world, "close"):
             self._world.close()
             self._world = None
+
+
+class RunReplays:
+    """``replays(run, generation) -> Figure``: several saved runs by label, for a run Choice beside the slider.
+
+    results: {label: EvolutionResult}. The other arguments are ``GenerationReplay``'s, shared:
+    one world (built on the first replay unless handed in) and the same ``known`` rollouts.
+    """
+
+    def __init__(self, results: dict, reference=None, reference_label: str | None = None, sample_every: int = 10,
+                 known=(), world=None):
+        if not results:
+            raise ResultError("no saved run to replay: give at least one {label: result}")
+        self._world, self._own_world = (world, False) if world is not None else (None, True)
+        known = list(known)
+        self.replays = {label: GenerationReplay(result, reference, reference_label, sample_every, known,
+                                                world=_Lazy(self), label=label)
+                        for label, result in results.items()}
+        bodies = {(r.spec.world, r.spec.morphology, r.spec.options) for r in self.replays.values()}
+        if len(bodies) > 1:
+            raise ResultError(f"the runs were evolved in different worlds or bodies ({len(bodies)} of them): "
+                              "replay each with its own GenerationReplay")
+
+    @property
+    def labels(self) -> list[str]:
+        return list(self.replays)
+
+    @property
+    def last_shared_generation(self) -> int:
+        """The last generation every run saved (the slider's end)."""
+        return min(replay.generations[-1] for replay in self.replays.values())
+
+    def world(self):
+        if self._world is None:
+            self._world = next(iter(self.replays.values())).spec.build()
+        return self._world
+
+    def __call__(self, run: str, generation: int = -1):
+        if run not in self.replays:
+            raise ResultError(f"no saved run {run!r}; the runs are {', '.join(self.replays)}")
+        return self.replays[run](generation)
+
+    def close(self) -> None:
+        if self._own_world and self._world is not None and hasattr(self._world, "close"):
+            self._world.close()
+        self._world = None
+
+
+class _Lazy:
+    """The shared world of a ``RunReplays``, built on the first rollout."""
+
+    def __init__(self, owner: RunReplays):
+        self.owner = owner
+
+    def rollout(self, gait, steps, sample_every):
+        return self.owner.world().rollout(gait, steps=steps, sample_every=sample_every)

@@ -69,6 +69,8 @@ count = whole(1)
 frequency = real(lambda v: math.isfinite(v) and v > 0, "a positive number of rad/step")
 probability = real(lambda v: 0.0 <= v <= 1.0, "a probability in [0, 1]")
 non_negative = real(lambda v: math.isfinite(v) and v >= 0, "a finite number >= 0")
+positive = real(lambda v: math.isfinite(v) and v > 0, "a finite number > 0")
+finite = real(math.isfinite, "a finite number")
 
 
 def out_file(path: Path, option: str = "--out") -> Path:

@@ -1,4 +1,4 @@
-"""``python -m quadlib evolve``: run the paper's GA from the command line.
+"""``python -m quadlib evolve``: evolve a gait from the command line (the paper's GA by default).
 
 ::
 
@@ -6,6 +6,13 @@
         --population 30 --generations 20 --seed 1 --workers 2 --out run.json \\
         [--checkpoint run.ckpt.json] [--resume] [--steps 2500] [--scheduler tcp://host:8786]
         [--mutation point|gaussian] [--mutation-rate P]
+        [--method paper-ga|gaussian-ga|cmaes|live] [--time-limit SECONDS] [--target FITNESS]
+
+``--method`` picks the optimiser (``quadlib.evolution.methods.EVOLVE_METHODS``; ``paper-ga``,
+the default, is the paper's GA exactly as without it); each has its own population, which
+``--population`` changes. ``--time-limit`` and ``--target`` stop the run when reached (with
+neither, and no ``--generations``, the run is 20 generations). Every history row records
+``elapsed_s`` and ``evaluations`` (cumulative); ``config`` records the method and its settings.
 
 ``--out`` gets ``{"history": [...], "best_genome": [26 numbers], "best_fitness", "config", "command"}``;
 replay the best with ``python -m quadlib simulate run.json``. The option names are a contract.
@@ -19,7 +26,8 @@ import shlex
 import sys
 from pathlib import Path
 
-from quadlib.cli.args import CliError, count, frequency, out_file, probability, seed, steps, workers
+from quadlib.cli.args import CliError, count, finite, frequency, out_file, positive, probability, seed, steps, workers
+from quadlib.evolution.methods import EVOLVE_METHODS
 from quadlib.evolution.operators import MUTATIONS
 from quadlib.fitness import FITNESSES
 from quadlib.gait import GaitError
@@ -40,8 +48,17 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
                     help="the fixed frequency, rad/step (default 0.12, the paper's Trot)")
     ev.add_argument("--fitness", choices=tuple(FITNESSES), default="abs_x_minus_abs_y",
                     help="fitness of the final position (default abs_x_minus_abs_y, the paper's code)")
-    ev.add_argument("--population", type=count, default=30, help="individuals per generation (default 30)")
-    ev.add_argument("--generations", type=count, default=20, help="generations in all (default 20)")
+    ev.add_argument("--method", choices=tuple(EVOLVE_METHODS), default="paper-ga", metavar="NAME",
+                    help="the optimiser: " + "; ".join(f"{name}: {text}" for name, (text, _) in EVOLVE_METHODS.items())
+                    .replace("%", "%%") + " (default paper-ga)")
+    ev.add_argument("--population", type=count, default=None,
+                    help="individuals per generation (default: the method's; 30 for paper-ga)")
+    ev.add_argument("--generations", type=count, default=None,
+                    help="generations in all (default 20 when neither --time-limit nor --target is given)")
+    ev.add_argument("--time-limit", type=positive, default=None, metavar="SECONDS",
+                    help="stop after this much wall time, s (checked between generations)")
+    ev.add_argument("--target", type=finite, default=None, metavar="FITNESS",
+                    help="stop once the best fitness reaches this (e.g. 9.0576, the Trot's)")
     ev.add_argument("--seed", type=seed, default=1, help="random seed (default 1)")
     ev.add_argument("--workers", type=workers, default=None,
                     help="processes evaluating in parallel (default 1: serial)")
@@ -64,8 +81,17 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
 def command_line(args) -> str:
     """The canonical command that reproduces ``args`` (saved in the result)."""
     words = ["python", "-m", "quadlib", "evolve", "--world", args.world, "--frequency", repr(args.frequency),
-             "--fitness", args.fitness, "--population", str(args.population), "--generations",
-             str(args.generations), "--seed", str(args.seed), "--steps", str(args.steps)]
+             "--fitness", args.fitness]
+    if args.method != "paper-ga":
+        words += ["--method", args.method]
+    if population(args) is not None:
+        words += ["--population", str(population(args))]
+    if generations(args) is not None:
+        words += ["--generations", str(generations(args))]
+    for option, value in (("--time-limit", args.time_limit), ("--target", args.target)):
+        if value is not None:
+            words += [option, repr(value)]
+    words += ["--seed", str(args.seed), "--steps", str(args.steps)]
     if args.mutation != "point" or args.mutation_rate is not None:
         words += ["--mutation", args.mutation, "--mutation-rate", repr(mutation_rate(args))]
     if args.workers is not None:
@@ -76,6 +102,18 @@ def command_line(args) -> str:
     if args.checkpoint is not None:
         words += ["--checkpoint", str(args.checkpoint)]
     return shlex.join(words)
+
+
+def population(args) -> int | None:
+    """The population given, or the paper's 30 for paper-ga (as before ``--method``); None: the method's own."""
+    return args.population if args.population is not None or args.method != "paper-ga" else 30
+
+
+def generations(args) -> int | None:
+    """The generations given, or 20 when no other limit is (as before ``--time-limit`` and ``--target``)."""
+    if args.generations is None and args.time_limit is None and args.target is None:
+        return 20
+    return args.generations
 
 
 def mutation_rate(args) -> float:
@@ -113,8 +151,14 @@ def run(args) -> int:
     try:
         spec = WorldSpec(world=args.world, steps=args.steps, fitness=args.fitness)
         spec.world_class()  # a world that is not there fails now, not in a worker
-        config = GAConfig.paper(frequency=args.frequency, population=args.population, mutation=args.mutation,
-                                mutation_rate=mutation_rate(args))
+        if args.method == "paper-ga":
+            config, options = GAConfig.paper(frequency=args.frequency, population=population(args),
+                                             mutation=args.mutation, mutation_rate=mutation_rate(args)), None
+        elif args.mutation != "point" or args.mutation_rate is not None:
+            return _error(f"--mutation and --mutation-rate are settings of --method paper-ga, not {args.method}")
+        else:
+            config = GAConfig.paper(frequency=args.frequency)  # the bounds; the method has its own settings
+            options = None if args.population is None else {"population": args.population}
     except (WorldError, ConfigError, GaitError) as exc:
         return _error(str(exc))
     client = None
@@ -128,10 +172,11 @@ def run(args) -> int:
         except (OSError, TimeoutError, ValueError) as exc:
             return _error(f"cannot reach the Dask scheduler at {args.scheduler}: {exc}")
     try:
-        result = evolve(spec, config, generations=args.generations, seed=args.seed, workers=args.workers or 1,
+        result = evolve(spec, config, generations=generations(args), seed=args.seed, workers=args.workers or 1,
                         client=client, checkpoint=args.checkpoint, resume=args.resume,
-                        stream=None if args.quiet else sys.stdout)
-    except CheckpointError as exc:
+                        stream=None if args.quiet else sys.stdout, method=args.method, time_limit=args.time_limit,
+                        target=args.target, method_options=options)
+    except (CheckpointError, ConfigError) as exc:
         return _error(str(exc))
     except (EvaluationError, OSError) as exc:
         return _error(str(exc), EXIT_RUN_FAILED)
@@ -145,7 +190,7 @@ def run(args) -> int:
             print(f"quadlib: interrupted before the first checkpoint; start again with: {command_line(args)}",
                   file=sys.stderr)
         else:
-            print(f"quadlib: interrupted; {args.checkpoint} holds {saved} of {args.generations} generations; "
+            print(f"quadlib: interrupted; {args.checkpoint} holds {saved} of {generations(args)} generations; "
                   f"resume with: {command_line(args)} --resume", file=sys.stderr)
         return 130  # 128 + SIGINT, as a shell reports an interrupted command
     finally:
@@ -158,6 +203,6 @@ def run(args) -> int:
         return _error(f"cannot write --out {args.out}: {exc.strerror}", EXIT_RUN_FAILED)
     if not args.quiet:
         best = "n/a" if result.best_fitness is None else f"{result.best_fitness:.4f}"
-        print(f"best {args.fitness} = {best} after {args.generations} generations; wrote {args.out} "
+        print(f"best {args.fitness} = {best} after {len(result.history)} generations; wrote {args.out} "
               f"(replay: python -m quadlib simulate {shlex.quote(str(args.out))})")
     return 0

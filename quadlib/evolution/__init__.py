@@ -9,10 +9,12 @@
 - ``history``: the rows every optimiser records; ``best_so_far``.
 - ``driver``: ``drive(optimizer, evaluator, Limits(...))``, the one loop (generations, evaluations,
   time or a target fitness: whichever comes first) -> ``Run``.
-- ``methods``: the optimisers by name; ``at_equal_evaluations`` compares them.
+- ``methods``: the optimisers by name; ``at_equal_evaluations`` compares them; ``EVOLVE_METHODS``,
+  what ``evolve(..., method=NAME)`` runs: "paper-ga", "gaussian-ga", "cmaes", "live".
+- ``screening``: ``ScreenedEvaluator``, the fitness cache and screened rollouts of the ``live`` method.
 - ``evaluators``: serial, process pool, any Executor, Dask.
 - ``checkpoint``: atomic JSON checkpoints; ``progress``: the one progress line.
-- ``run``: ``evolve``, the paper's GA with checkpoints and resume, through ``drive``.
+- ``run``: ``evolve``, a named method (default the paper's GA, with checkpoints and resume), through ``drive``.
 """
 
 from quadlib.evolution.config import ConfigError, GAConfig
@@ -24,12 +26,13 @@ from quadlib.evolution.cmaes import CMAES
 from quadlib.evolution.random_search import RandomSearch
 from quadlib.evolution.history import best_so_far, without_timing
 from quadlib.evolution.driver import Limits, Run, drive
-from quadlib.evolution.methods import METHODS, at_equal_evaluations, optimizer_for
+from quadlib.evolution.methods import EVOLVE_METHODS, METHODS, TROT_FITNESS, at_equal_evaluations, optimizer_for
+from quadlib.evolution.screening import ScreenedEvaluator
 from quadlib.evolution.run import EvolutionResult, RunInterrupted, evolve, load_result
 from quadlib.worlds.spec import WORLDS, WorldError, WorldSpec
 
 __all__ = ["CMAES", "CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator",
-           "EvolutionResult", "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "Limits", "METHODS",
-           "PoolEvaluator", "RandomSearch", "Run", "RunInterrupted", "SerialEvaluator", "WORLDS", "WorkerDiedError",
+           "EVOLVE_METHODS", "EvolutionResult", "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "Limits", "METHODS",
+           "PoolEvaluator", "RandomSearch", "Run", "RunInterrupted", "ScreenedEvaluator", "SerialEvaluator", "TROT_FITNESS", "WORLDS", "WorkerDiedError",
            "WorldError", "WorldSpec", "at_equal_evaluations", "best_so_far", "drive", "evolve", "load_result",
            "make_evaluator", "optimizer_for", "without_timing"]

@@ -52,13 +52,16 @@ class Limits:
 
     generations: generations told, in all; evaluations: simulations, in all;
     time_s: wall time, s (checked between generations); target_fitness: stop
-    once the best fitness is at least this.
+    once the best fitness is at least this; episodes: what the simulations cost, in
+    whole episodes (a screened rollout that stopped early costs a fraction; rows
+    without ``episodes`` count one per evaluation), checked between generations.
     """
 
     generations: int | None = None
     evaluations: int | None = None
     time_s: float | None = None
     target_fitness: float | None = None
+    episodes: float | None = None  # simulated steps / steps per episode (history's "episodes", else "evaluations")
 
     def __post_init__(self):
         object.__setattr__(self, "generations", _whole_or_none("generations", self.generations))
@@ -67,10 +70,14 @@ class Limits:
             raise ConfigError(f"time_s must be a number of seconds > 0, got {self.time_s!r}")
         if self.target_fitness is not None and not math.isfinite(self.target_fitness):
             raise ConfigError(f"target_fitness must be a finite number, got {self.target_fitness!r}")
-        if all(v is None for v in (self.generations, self.evaluations, self.time_s, self.target_fitness)):
-            raise ConfigError("a run needs a limit: generations, evaluations, time_s or target_fitness")
+        if self.episodes is not None and not (isinstance(self.episodes, (int, float)) and self.episodes > 0):
+            raise ConfigError(f"episodes must be a number > 0, got {self.episodes!r}")
+        if all(v is None for v in (self.generations, self.evaluations, self.time_s, self.target_fitness,
+                                   self.episodes)):
+            raise ConfigError("a run needs a limit: generations, evaluations, time_s, target_fitness or episodes")
 
-    def reached(self, generation: int, evaluations: int, elapsed_s: float, best_fitness: float) -> str | None:
+    def reached(self, generation: int, evaluations: int, elapsed_s: float, best_fitness: float,
+                episodes: float | None = None) -> str | None:
         """The name of the first limit reached (``"generations"``, ...), or None to go on."""
         if self.generations is not None and generation >= self.generations:
             return "generations"
@@ -80,6 +87,8 @@ class Limits:
             return "time_s"
         if self.target_fitness is not None and math.isfinite(best_fitness) and best_fitness >= self.target_fitness:
             return "target_fitness"
+        if self.episodes is not None and (evaluations if episodes is None else episodes) >= self.episodes:
+            return "episodes"
         return None
 
 
@@ -150,7 +159,7 @@ def drive(optimizer, evaluator, limits: Limits, *, label: str = "", seed=None, s
 
     def reason():
         return limits.reached(optimizer.generation, evaluations_done(history), progress.elapsed_s,
-                              optimizer.best[1])
+                              optimizer.best[1], history[-1].get("episodes") if history else None)
 
     stopped_by = reason()
     while stopped_by is None:

@@ -15,14 +15,21 @@ asks 13 at a time in 25 dimensions; a last batch that would go over is cut.
 
 from __future__ import annotations
 
+import json
 import sys
+from dataclasses import dataclass
+
+import numpy as np
 
 from quadlib.errors import ConfigError
+from quadlib.io import shipped
 from quadlib.evolution.cmaes import CMAES
 from quadlib.evolution.config import GAConfig
 from quadlib.evolution.driver import Limits, Run, drive
 from quadlib.evolution.ga import GeneticAlgorithm
+from quadlib.evolution.history import evaluations_done
 from quadlib.evolution.random_search import RandomSearch
+from quadlib.evolution.screening import ScreenedEvaluator
 
 METHODS = ("ga", "cma-es", "random")
 REPORT_EVERY = 100  # evaluations between two progress lines of a compared run
@@ -51,3 +58,128 @@ def at_equal_evaluations(config: GAConfig, evaluator, evaluations: int, seeds, m
             runs.append(drive(optimizer_for(method, config, seed), evaluator, Limits(evaluations=evaluations),
                               label=method, seed=seed, stream=stream, report_every=REPORT_EVERY))
     return runs
+
+
+def reference_fitness(gait: str = "trot", fitness: str = "abs_x_minus_abs_y") -> float:
+    """A paper gait's fitness after 2500 steps in the exact world, as the original simulator measured it
+    (``data/reference_positions.json``): the Trot's |x| - |y| is the live method's target."""
+    data = json.loads(shipped("", "reference_positions.json").read_text())
+    return float(data["gaits"][gait][fitness])
+
+
+TROT_FITNESS = reference_fitness("trot")  # 9.0576..., |x| - |y| of the paper's Trot
+
+
+# -- the methods ``evolve(..., method=NAME)`` and ``quadlib evolve --method NAME`` run -------------------
+# Each is an optimiser with its settings (plain JSON, saved in the result); ``live`` also
+# evaluates through a ``screening.ScreenedEvaluator``. The paper's GA is the default.
+LIVE_SETTINGS = {"population": 30, "elites": 2, "pairs": 9, "mutation": "gaussian", "mutation_rate": 0.1,
+                 "check_step": 800, "keep_fraction": 0.5, "cache": True}
+EVOLVE_METHODS = {
+    "paper-ga": ("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% per child",
+                 {"population": 30, "elites": 2, "pairs": 9, "mutation": "point", "mutation_rate": 0.01}),
+    "gaussian-ga": ("the paper's GA with Gaussian mutation (each gene with probability 0.1 moves by "
+                    "N(0, (0.1 x its range)^2))",
+                    {"population": 30, "elites": 2, "pairs": 9, "mutation": "gaussian", "mutation_rate": 0.1}),
+    "cmaes": ("CMA-ES (the cma package), population 13, sigma0 0.25 of each gene's range",
+              {"population": None, "sigma0": 0.25}),
+    "live": ("the recommended method for a live run: the GA with Gaussian mutation, a fitness cache, and "
+             "rollouts screened at step 800 (the lower half stops there; every reported fitness is the "
+             "full 2500-step one)", LIVE_SETTINGS),
+}
+GA_FIELDS = ("population", "elites", "pairs", "mutation", "mutation_rate")
+SCREEN_FIELDS = ("check_step", "keep_fraction", "cache")
+
+
+def method_settings(method: str, **changes) -> dict:
+    """The settings of ``method`` (a key of ``EVOLVE_METHODS``), with ``changes`` (each one a setting of it)."""
+    if method not in EVOLVE_METHODS:
+        raise ConfigError(f"unknown method {method!r}; methods are {', '.join(EVOLVE_METHODS)}")
+    settings = dict(EVOLVE_METHODS[method][1])
+    unknown = sorted(set(changes) - set(settings))
+    if unknown:
+        raise ConfigError(f"method {method!r} has no setting(s) {unknown}; its settings are {sorted(settings)}")
+    settings.update(changes)
+    return settings
+
+
+def method_optimizer(method: str, settings: dict, bounds, seed):
+    """The optimiser of ``method`` with ``settings`` (from ``method_settings``) over ``bounds``."""
+    if method == "cmaes":
+        if seed is None:
+            raise ConfigError("cmaes needs a whole-number seed >= 1")
+        return CMAES(bounds, seed=seed, sigma0=settings["sigma0"], popsize=settings["population"])
+    config = GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS})
+    return GeneticAlgorithm(config, seed=seed)
+
+
+@dataclass(frozen=True)
+class MethodPlan:
+    """How ``evolve`` runs a method: its name, GA config (bounds, and the GA's settings), settings, checkpoints."""
+
+    name: str
+    config: GAConfig
+    settings: dict
+    checkpoints: bool
+
+    def wrap(self, evaluator, spec):
+        """The evaluator the optimiser sees: ``live``'s cache and screening around ``evaluator``, else itself."""
+        if self.name != "live":
+            return evaluator
+        check = self.settings["check_step"]
+        return ScreenedEvaluator(evaluator, spec, check_step=check if check is not None and check < spec.steps else None,
+                                 keep_fraction=self.settings["keep_fraction"], cache=self.settings["cache"])
+
+
+def plan_method(method: str | None, config: GAConfig | None = None, options: dict | None = None) -> MethodPlan:
+    """The plan of ``method`` (None: "paper-ga").
+
+    For "paper-ga" a given ``config`` is the GA, whole (``evolve(spec, config)`` as
+    always); for the other methods only its bounds are used and ``options`` change
+    the method's settings (``method_settings``).
+    """
+    name = "paper-ga" if method is None else method
+    options = dict(options or {})
+    if name == "paper-ga" and config is not None:
+        if options:
+            raise ConfigError("give the paper's GA either a config or method options, not both")
+        return MethodPlan(name, config, {k: config.to_dict()[k] for k in GA_FIELDS}, True)
+    settings = method_settings(name, **options)
+    bounds = config.bounds if config is not None else GAConfig().bounds
+    if name == "cmaes":
+        return MethodPlan(name, GAConfig(bounds=bounds), settings, False)
+    ga = GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS})
+    return MethodPlan(name, ga, settings, name != "live")
+
+
+def record_costs(history, engine) -> None:
+    """``live``'s bookkeeping in the row just told: rollouts run (cache hits are not simulations), episodes.
+
+    The row's ``evaluations`` becomes the rollouts actually run, ``episodes`` what they
+    cost in whole episodes, ``cache_hits`` and ``screened`` the cumulative counts; the
+    screened-out genomes leave ``nonfinite`` (they have no fitness, by design).
+    """
+    row = history[-1]
+    row.update(evaluations=int(engine.evaluations), episodes=round(float(engine.episodes), 3),
+               cache_hits=int(engine.hits), screened=int(engine.screened),
+               nonfinite=int(row["nonfinite"]) - int(engine.last_screened))
+
+
+def first_reached(run: Run, history, target: float, costs=None) -> dict | None:
+    """When the best first reached ``target`` in ``run`` (None: never).
+
+    ``evaluations`` and ``episodes`` count up to and including that genome (exact, in
+    the order evaluated; ``costs``: each genome's cost in episodes, 0 for a cache
+    hit, default 1); ``generation`` and ``elapsed_s`` are those of its generation's row.
+    """
+    fitness = np.where(np.isfinite(run.fitness), run.fitness, -np.inf)
+    hits = np.flatnonzero(fitness >= target)
+    if not hits.size:
+        return None
+    i = int(hits[0])
+    spent = np.ones(i + 1) if costs is None else np.asarray(costs, dtype=float)[:i + 1]
+    before = evaluations_done(history[:len(history) - run.batches])
+    row = next(r for r in history if r["best_fitness"] is not None and r["best_fitness"] >= target)
+    return {"target": float(target), "fitness": float(run.fitness[i]), "genome": [float(g) for g in run.genomes[i]],
+            "evaluations": before + int(np.count_nonzero(spent)), "episodes": round(before + float(spent.sum()), 3),
+            "generation": int(row["generation"]), "elapsed_s": row.get("elapsed_s")}

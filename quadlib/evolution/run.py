@@ -1,4 +1,4 @@
-"""``evolve``: the paper's GA, an evaluator, checkpoints and progress, through the one driver loop.
+"""``evolve``: an optimiser (the paper's GA by default), an evaluator, checkpoints and progress, through the one driver loop.
 
 ::
 
@@ -29,13 +29,14 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from quadlib.errors import CheckpointError, QuadlibError
+from quadlib.errors import CheckpointError, ConfigError, QuadlibError
 from quadlib.evolution.checkpoint import check_settings, load_checkpoint, save_checkpoint
 from quadlib.evolution.config import GAConfig
 from quadlib.evolution.driver import Limits, drive
 from quadlib.evolution.evaluators import Evaluator, make_evaluator
 from quadlib.evolution.ga import GeneticAlgorithm
 from quadlib.evolution.history import elapsed_before, evaluations_done, upgrade_history
+from quadlib.evolution.methods import first_reached, method_optimizer, plan_method, record_costs
 from quadlib.io import read_json, write_json_atomic
 from quadlib.worlds.spec import WorldSpec
 
@@ -128,55 +129,83 @@ def _kept(checkpoint, ga: GeneticAlgorithm) -> str:
             "resume it (resume=True, or --resume)")
 
 
-def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, generations: int = 20, seed=0,
+def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, generations: int | None = None, seed=0,
            evaluator: Evaluator | None = None, workers: int = 1, client=None, checkpoint=None,
-           resume: bool = False, callback=None, stream=sys.stdout) -> EvolutionResult:
-    """Run the GA until ``generations`` generations are evaluated.
+           resume: bool = False, callback=None, stream=sys.stdout, *, method: str | None = None,
+           time_limit: float | None = None, target: float | None = None, evaluations: int | None = None,
+           episodes: float | None = None, method_options: dict | None = None,
+           report_every: int | None = None) -> EvolutionResult:
+    """Run an optimiser until the first of its limits; by default the paper's GA for 20 generations.
 
     spec: the world and fitness (default: the evaluator's, else ``WorldSpec()``: 3D, |x| - |y|, 2500 steps).
-    config: the GA (default ``GAConfig()``: the paper's).
-    seed: an int (or None for fresh entropy: not reproducible).
+    config: the GA (default ``GAConfig()``: the paper's); with a ``method`` other
+        than the GAs, only its bounds are used (the frequency).
+    method: a key of ``methods.EVOLVE_METHODS`` -- "paper-ga" (the default),
+        "gaussian-ga", "cmaes", "live" (see ``quadlib.evolution.live_method``);
+        ``method_options`` change its settings (e.g. ``{"population": 20}``).
+    generations / evaluations / episodes / time_limit (s) / target (a fitness): the
+        limits, whichever comes first (``driver.Limits``); with none of them, 20 generations.
+    seed: an int (or None for fresh entropy: not reproducible; cmaes needs >= 1).
     evaluator: any ``Evaluator`` (left open); else one is made from ``workers`` /
         ``client`` (1: serial, more: a process pool, a Dask client: Dask) and closed.
-    checkpoint: a JSON file written after every generation; ``resume`` continues it.
-    callback: ``callback(report, ga)`` after every generation (see ``progress``).
+    checkpoint: a JSON file written after every generation; ``resume`` continues it
+        (the two GAs only).
+    callback: ``callback(report, optimizer)`` after every generation (see ``progress``).
     Ctrl-C raises ``RunInterrupted``; a dead worker ``WorkerDiedError`` (both name the checkpoint).
-    stream: where the one-line-per-generation progress goes (None: silent).
+    stream: where the progress lines go (None: silent); ``report_every``: a line about
+        every that many evaluations instead of every generation.
+
+    The result's ``config`` holds ``method`` and ``method_settings``; with a ``target``,
+    ``extras["reached"]`` says when the best first reached it (``methods.first_reached``).
     """
     if spec is None:
         spec = getattr(evaluator, "spec", None) or WorldSpec()
     elif evaluator is not None and getattr(evaluator, "spec", spec) != spec:
         raise ValueError(f"the evaluator evaluates {evaluator.spec}, not the run's {spec}: give one spec")
-    config = config if config is not None else GAConfig()
-    if int(generations) != generations or generations < 1:
+    if generations is not None and (int(generations) != generations or generations < 1):
         raise ValueError(f"generations must be a whole number >= 1, got {generations!r}")
-    generations = int(generations)
+    if all(v is None for v in (generations, evaluations, episodes, time_limit, target)):
+        generations = 20
+    generations = None if generations is None else int(generations)
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral)):
         raise ValueError(f"seed must be a whole number (or None), got {seed!r}: it is saved in the checkpoint")
     seed = None if seed is None else int(seed)
-    settings = run_settings(spec, config, seed)
-    ga = _start(spec, config, seed, checkpoint, resume)
-    first, before = ga.generation, elapsed_before(ga.history)
+    plan = plan_method(method, config, method_options)
+    limits = Limits(generations=generations, evaluations=evaluations, episodes=episodes, time_s=time_limit,
+                    target_fitness=target)
+    if checkpoint is not None and not plan.checkpoints:
+        raise ConfigError(f"method {plan.name!r} keeps no checkpoints (its cache and screening are not "
+                          "saved): leave out checkpoint")
+    settings = run_settings(spec, plan.config, seed)
+    optimizer = _start(spec, plan.config, seed, checkpoint, resume) if plan.checkpoints else \
+        method_optimizer(plan.name, plan.settings, plan.config.bounds, seed)
+    first, before = optimizer.generation, elapsed_before(optimizer.history)
     save = None if checkpoint is None else (lambda opt: save_checkpoint(checkpoint, settings, opt.state_dict()))
     own = evaluator is None
     if own:
         evaluator = make_evaluator(spec, workers=workers, client=client)
+    engine = plan.wrap(evaluator, spec)
+    after = save if engine is evaluator else (lambda opt: record_costs(opt.history, engine))
     try:
-        run = drive(ga, evaluator, Limits(generations=generations), stream=stream, callback=callback,
-                    after_tell=save, failure_note=lambda opt: _kept(checkpoint, opt))
+        run = drive(optimizer, engine, limits, stream=stream, callback=callback, after_tell=after,
+                    report_every=report_every, failure_note=lambda opt: _kept(checkpoint, opt))
     except KeyboardInterrupt:
-        raise RunInterrupted(ga.generation, checkpoint, saved_generations(checkpoint)) from None
+        raise RunInterrupted(optimizer.generation, checkpoint, saved_generations(checkpoint)) from None
     finally:
         if own:
             evaluator.close()
-    best = ga.best_fitness
+    genome, best = (optimizer.best_genome, optimizer.best_fitness) if optimizer.generation and \
+        isinstance(optimizer, GeneticAlgorithm) else optimizer.best
+    extras = {"evaluator": repr(engine), "stopped_by": run.stopped_by}
+    if target is not None:
+        extras["reached"] = first_reached(run, optimizer.history, target, getattr(engine, "costs", None))
     return EvolutionResult(
-        history=ga.history, best_genome=[float(g) for g in ga.best_genome],
+        history=optimizer.history, best_genome=None if genome is None else [float(g) for g in genome],
         best_fitness=best if math.isfinite(best) else None,
-        config={**settings, "generations": generations, "frequency": config.frequency},
-        evaluations=evaluations_done(ga.history), elapsed_s=before + run.elapsed_s,
-        wall_s=[round(r["elapsed_s"] - before, 3) for r in ga.history[first:]],
-        extras={"evaluator": repr(evaluator)})
+        config={**settings, "generations": generations, "frequency": plan.config.frequency, "method": plan.name,
+                "method_settings": plan.settings},
+        evaluations=evaluations_done(optimizer.history), elapsed_s=before + run.elapsed_s,
+        wall_s=[round(r["elapsed_s"] - before, 3) for r in optimizer.history[first:]], extras=extras)
 
 
 def load_result(name_or_path) -> EvolutionResult:

@@ -9,6 +9,7 @@ Parent 1 and its genes are blue, parent 2 and its genes orange, in every figure.
 - ``plot_curves``: a run's best and mean fitness against evaluations, with random search.
 - ``plot_comparison``: the GA against random search over several seeds (saved results).
 - ``plot_history``: a long run's best and mean per generation, with a reference line.
+- ``plot_race``: a live run's best so far against wall seconds, the Trot's line, a saved run beside it.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 from matplotlib.patches import Rectangle
 
 from quadlib.io import floats_from_json
+from quadlib.evolution.methods import TROT_FITNESS
 from quadlib.evolution.operators import selection_weights
 from quadlib.gait import JOINT_NAMES
 
@@ -221,6 +223,52 @@ def plot_history(history, reference: float | None = None, reference_label: str =
         ax.axhline(reference, color="black", linestyle=":", label=f"{reference_label}: {reference:.2f}")
     ax.set_xlabel("generation")
     ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize="small")
+    return ax
+
+
+# -- the race against the Trot (notebook 06) ------------------------------------------------------
+LIVE_COLOR, SAVED_COLOR = "tab:red", GA_COLOR
+
+
+def race_curve(result, x: str = "elapsed_s") -> tuple[np.ndarray, np.ndarray]:
+    """(x, best so far) per generation of a run (an ``EvolutionResult``): x is a row field,
+    ``"elapsed_s"`` (wall s, the default), ``"evaluations"`` or ``"episodes"``; rows without it are left out."""
+    rows = [r for r in result.history if r.get(x, r.get("evaluations") if x == "episodes" else None) is not None]
+    xs = np.array([r.get(x, r["evaluations"]) for r in rows], dtype=float)
+    best = np.fmax.accumulate(floats_from_json([r["best_fitness"] for r in rows])) if rows else np.empty(0)
+    return xs, best
+
+
+def plot_race(result, saved=None, trot=TROT_FITNESS, ax=None, x: str = "elapsed_s"):
+    """Best-so-far against wall seconds (``x="elapsed_s"``; or ``"evaluations"``, ``"episodes"``) of a live run,
+    the Trot's fitness as a line, and ``saved`` (an ``EvolutionResult``, e.g. the saved paper-GA run) beside it.
+
+    The passing point, when the run passed ``trot``, is marked. Returns the axes.
+    """
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 4), layout="constrained")
+    label_of = {"elapsed_s": "wall time (s)", "evaluations": "evaluations (simulations)",
+                "episodes": "simulated episodes (2500 steps each)"}
+    if x not in label_of:
+        raise ValueError(f"x must be one of {', '.join(label_of)}, got {x!r}")
+    xs, best = race_curve(result, x)
+    method = result.config.get("method", "run")
+    ax.step(xs, best, where="post", color=LIVE_COLOR, linewidth=2, label=f"{method}: best so far")
+    if saved is not None:
+        sx, sbest = race_curve(saved, x)
+        ax.step(sx, sbest, where="post", color=SAVED_COLOR, linewidth=2, alpha=0.8,
+                label=f"saved {saved.config.get('method', 'paper-ga')}: best so far")
+    ax.axhline(trot, color="black", linestyle=":", label=f"the paper's Trot: {trot:.2f}")
+    passed = np.flatnonzero(best > trot)
+    if passed.size:
+        i = passed[0]
+        ax.plot(xs[i], best[i], "o", color=LIVE_COLOR)
+        ax.annotate(f"passed the Trot after {xs[i]:.0f}", (xs[i], best[i]), textcoords="offset points",
+                    xytext=(-10, 10), ha="right", fontsize="small")
+    ax.set_xlabel(label_of[x])
+    ax.set_ylabel("best |x| - |y| so far (m)")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize="small")
     return ax

@@ -196,6 +196,35 @@ class World3D:
             step(physicsClientId=client)
         return np.array(p.getBasePositionAndOrientation(body, physicsClientId=client)[0])
 
+    def final_position_screened(self, gait, steps: int, check_step: int, keep) -> tuple[np.ndarray, int]:
+        """``final_position`` with one look on the way: at ``check_step`` (steps done, settle included)
+        ``keep(position)`` decides whether the run goes on to ``steps``.
+
+        Returns (the torso's (x, y, z) where the run stopped, m; the steps run). The loop is
+        ``final_position``'s, step for step, and reading the position changes nothing, so a
+        run that goes on ends at the same bits (tested); one that stops holds exactly the
+        first ``check_step`` steps of the full run.
+        """
+        gait = as_gait(gait)
+        rows = self._control_rows(gait, steps)
+        look = int(check_step) - self.settle_steps
+        if not 0 < look < len(rows):
+            raise PhysicsError(f"check_step must lie after the settle ({self.settle_steps}) and before "
+                               f"steps ({steps}), got {check_step!r}")
+        self._reset(visuals=False)
+        client, body = self._client, self.body
+        forces = [gait.force] * N_JOINTS
+        control, step, where = p.setJointMotorControlArray, p.stepSimulation, p.getBasePositionAndOrientation
+        mode, joints = p.POSITION_CONTROL, _URDF_JOINTS
+        for t, row in enumerate(rows):
+            control(body, joints, mode, targetPositions=row, forces=forces, physicsClientId=client)
+            step(physicsClientId=client)
+            if t + 1 == look:
+                position = np.array(where(body, physicsClientId=client)[0])
+                if not keep(position):
+                    return position, int(check_step)
+        return np.array(where(body, physicsClientId=client)[0]), int(steps)
+
     def rollout(self, gait, steps: int = EPISODE_STEPS, sample_every: int = 4,
                 frame_every: int | None = None, camera=None) -> Rollout:
         """Run a gait and record it.

@@ -1,0 +1,134 @@
+"""Beat the paper's Trot from scratch: time and evaluations to beat it, per method, as distributions.
+
+::
+
+    python benchmarks/bench_live.py rate                      # quiet throughput, 2 workers -> data/live/quiet_rate.json
+    python benchmarks/bench_live.py run METHOD --seeds 1 2 3  # one run per seed -> data/live/METHOD_seedN.json
+    python benchmarks/bench_live.py lever NAME --seeds 1 2 3  # a lever of the live method, one at a time
+    python benchmarks/bench_live.py table                     # the tables of benchmarks/README.md
+    python benchmarks/bench_live.py paper-ga-reach            # item 5: how often the paper's GA reaches its Trot
+
+Every run: the exact 3D world, frequency 0.12, |x| - |y| over 2500 steps, the paper's bounds,
+2 pool workers, stopping when the best first exceeds the Trot (``TROT_FITNESS``) or at the
+budget: the evaluations that 300 s take at the quiet rate (``rate``), in full-episode
+equivalents (simulated steps / 2500; for every method but ``live`` that is the number of
+evaluations). Wall time is recorded too, with the load average before and after.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shlex
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+OUT = ROOT / "data" / "live"
+CAP_S = 300.0  # the issue's cap on one run, s at the quiet rate
+
+
+def load() -> float:
+    """The 1-minute load average."""
+    return round(os.getloadavg()[0], 2)
+
+
+def measure_rate(genomes: int = 30, workers: int = 2) -> dict:
+    """The quiet rate: ``workers`` / (CPU seconds of one evaluation), exact 3D world, random genomes.
+
+    The CPU time of ``genomes`` serial evaluations in this process does not depend on the
+    other engineers' load (wall time does); a warm pool of 2 scales by 2.09x
+    (``bench_evaluation.py speedup``), taken here as 2x. The wall rate of the same genomes
+    on a warm pool of ``workers`` is recorded beside it, with the load average.
+    """
+    from quadlib.bounds import GeneBounds
+    from quadlib.evolution import PoolEvaluator, SerialEvaluator, WorldSpec
+
+    batch = GeneBounds.paper(frequency=0.12).sample(np.random.default_rng(0), genomes)
+    before = load()
+    serial = SerialEvaluator(WorldSpec())
+    serial.evaluate(batch[:1])  # the world built
+    cpu, wall = time.process_time(), time.perf_counter()
+    serial.evaluate(batch)
+    cpu, serial_wall = time.process_time() - cpu, time.perf_counter() - wall
+    with PoolEvaluator(WorldSpec(), workers=workers) as pool:
+        pool.evaluate(batch[:workers])  # warm: workers started, worlds built
+        started = time.perf_counter()
+        pool.evaluate(batch)
+        pool_wall = time.perf_counter() - started
+    return {"evaluations_per_s": round(workers * genomes / cpu, 3), "cpu_s_per_evaluation": round(cpu / genomes, 4),
+            "serial_wall_per_s": round(genomes / serial_wall, 3), "pool_wall_per_s": round(genomes / pool_wall, 3),
+            "genomes": genomes, "workers": workers, "load_before": before, "load_after": load(),
+            "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
+
+
+def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str) -> dict:
+    """One run of ``method`` until the Trot is passed or ``budget`` episodes are spent; saved under data/live/."""
+    from quadlib.course.experiments.live import TROT_FITNESS
+    from quadlib.evolution import WorldSpec, evolve
+
+    before = load()
+    result = evolve(WorldSpec(), method=method, seed=seed, workers=2, episodes=budget, target=TROT_FITNESS,
+                    method_options=options, stream=sys.stdout, report_every=100)
+    for row in result.history:  # small files: the best genome of the run is kept, not every row's
+        row.pop("best_genome", None)
+    result.extras.update(command=command, budget_episodes=budget, quiet_rate=quiet_rate(), load_before=before,
+                         load_after=load())
+    path = OUT / f"{name}_seed{seed}.json"  # a name with a folder (levers/...) keeps levers out of saved_runs()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    result.save(path)
+    return result.to_dict()
+
+
+def quiet_rate() -> float:
+    path = OUT / "quiet_rate.json"
+    if not path.exists():
+        sys.exit(f"run `python benchmarks/bench_live.py rate` first (no {path.relative_to(ROOT)})")
+    return json.loads(path.read_text())["evaluations_per_s"]
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = parser.add_subparsers(dest="what", required=True)
+    sub.add_parser("rate")
+    run = sub.add_parser("run")
+    run.add_argument("method")
+    run.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4, 5])
+    run.add_argument("--name", default=None, help="file stem under data/live (default: the method)")
+    run.add_argument("--option", action="append", default=[], metavar="KEY=JSON",
+                     help="a setting of the method (e.g. population=20)")
+    run.add_argument("--budget", type=float, default=None,
+                     help="episodes (default: 300 s at the quiet rate); the levers use 566, 120 s")
+    sub.add_parser("table")
+    sub.add_parser("paper-ga-reach")
+    args = parser.parse_args(argv)
+    command = shlex.join(["python", "benchmarks/bench_live.py", *(sys.argv[1:] if argv is None else argv)])
+    if args.what == "rate":
+        rate = measure_rate()
+        OUT.mkdir(exist_ok=True)
+        (OUT / "quiet_rate.json").write_text(json.dumps({**rate, "command": command}, indent=1) + "\n")
+        print(rate)
+        return 0
+    if args.what == "run":
+        budget = int(round(CAP_S * quiet_rate())) if args.budget is None else int(args.budget)
+        options = {k: json.loads(v) for k, v in (o.split("=", 1) for o in args.option)}
+        for seed in args.seeds:
+            data = run_one(args.method, seed, budget, options, args.name or args.method, command)
+            reached = data.get("reached") or {}
+            print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
+                              "best": data["best_fitness"]}), flush=True)
+        return 0
+    from quadlib.course.experiments.live import print_tables, paper_ga_reach
+    if args.what == "table":
+        print_tables()
+    else:
+        print(paper_ga_reach())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,143 @@
+"""Beat the paper's Trot live (notebook 06): evolution from random genomes that outwalks the paper's best gait.
+
+- ``TROT_FITNESS``: the Trot's |x| - |y| after 2500 steps in the exact world (9.0576...),
+  read from ``data/reference_positions.json`` (the original simulator's own final position).
+- ``beat_the_trot(seconds=90, seed=1, workers=2, stream=sys.stdout)``: runs the ``live``
+  method (``quadlib.evolution.methods.EVOLVE_METHODS``) from random genomes until its best
+  passes the Trot or ``seconds`` have gone by; one plain progress line per generation
+  (no widgets, no redrawing: safe under nbval).
+- ``saved_runs()``: the runs saved under ``data/live/`` (``benchmarks/bench_live.py``), per method;
+  ``success_rate(method)``: the share of them that passed the Trot within their budget;
+  ``race_table()``: one row per method (runs, passed, median and range of seconds and episodes).
+- ``print_tables()`` / ``paper_ga_reach()``: the tables and the sentence of benchmarks/README.md.
+"""
+
+from __future__ import annotations
+
+import re
+from importlib import resources
+import statistics
+import sys
+import time
+
+from quadlib.evolution import WorldSpec, evolve
+from quadlib.evolution.methods import TROT_FITNESS
+from quadlib.evolution.run import EvolutionResult, load_result
+from quadlib.io import shipped, shipped_names
+
+FOLDER = "live"
+_RUN_NAME = re.compile(r"(?P<method>.+)_seed(?P<seed>\d+)")
+
+__all__ = ["TROT_FITNESS", "beat_the_trot", "paper_ga_reach", "print_tables", "race_table", "saved_runs",
+           "success_rate"]
+
+
+def _printer(stream, started: float):
+    def line(report, optimizer) -> None:
+        best = report.get("run_best_fitness")
+        best = "n/a" if best is None else f"{best:.3f}"
+        print(f"{time.perf_counter() - started:5.0f} s  generation {report['generation']:3d}  best {best} m "
+              f"(Trot {TROT_FITNESS:.3f})  {report['evaluations']} simulations", file=stream, flush=True)
+    return line
+
+
+def beat_the_trot(seconds: float = 90, seed: int = 1, workers: int = 2, stream=sys.stdout) -> EvolutionResult:
+    """Evolve with the ``live`` method until the best passes the Trot or ``seconds`` (wall, s) have passed.
+
+    The time is checked between generations, so a run may end a generation (a few
+    seconds) late. Every reported fitness is the full 2500-step |x| - |y| of the exact
+    world (the number ``quadlib simulate`` gives). ``result.extras["reached"]`` tells when
+    the Trot was passed (None if not). stream: the progress lines (None: silent).
+    """
+    started = time.perf_counter()
+    callback = None if stream is None else _printer(stream, started)
+    return evolve(WorldSpec(), method="live", seed=seed, workers=workers, time_limit=seconds,
+                  target=TROT_FITNESS, stream=None, callback=callback)
+
+
+def _passed(result: EvolutionResult) -> bool:
+    reached, budget = result.extras.get("reached"), result.extras.get("budget_episodes")
+    return reached is not None and (budget is None or reached["episodes"] <= budget)
+
+
+def saved_runs() -> dict[str, list[EvolutionResult]]:
+    """The saved races under ``data/live/``: {method: [result per seed, by seed]} (the method as saved)."""
+    runs: dict[str, list] = {}
+    for stem in shipped_names(FOLDER):
+        match = _RUN_NAME.fullmatch(stem)
+        if match is None:
+            continue
+        with resources.as_file(shipped(FOLDER, f"{stem}.json")) as path:
+            result = EvolutionResult.load(path)
+        runs.setdefault(match["method"], []).append((int(match["seed"]), result))
+    return {m: [r for _, r in sorted(pairs, key=lambda p: p[0])] for m, pairs in sorted(runs.items())}
+
+
+def success_rate(method: str) -> float:
+    """The share (0..1) of ``method``'s saved runs that passed the Trot within their budget."""
+    runs = saved_runs().get(method)
+    if not runs:
+        raise KeyError(f"no saved runs of {method!r} under data/{FOLDER}; saved: {', '.join(saved_runs()) or 'none'}")
+    return sum(_passed(r) for r in runs) / len(runs)
+
+
+def _median(values) -> float:
+    return statistics.median(values) if values else float("nan")
+
+
+def race_row(method: str, runs: list[EvolutionResult]) -> dict:
+    """One method's distribution: runs, passed, and (over the runs that passed) median and range of the
+    wall seconds, episodes and quiet-equivalent seconds (episodes / the quiet rate); the load seen."""
+    passed = [r for r in runs if _passed(r)]
+    wall = [r.extras["reached"]["elapsed_s"] for r in passed]
+    episodes = [r.extras["reached"]["episodes"] for r in passed]
+    quiet = [e / r.extras["quiet_rate"] for e, r in zip(episodes, passed)]
+    loads = [x for r in runs for x in (r.extras.get("load_before"), r.extras.get("load_after")) if x is not None]
+    over = len(runs) - len(passed)  # runs that did not pass count as longer than any that did
+    return {"method": method, "runs": len(runs), "passed": len(passed),
+            "median_wall_s": _median(wall + [float("inf")] * over), "wall_s": (min(wall), max(wall)) if wall else None,
+            "median_episodes": _median(episodes + [float("inf")] * over),
+            "episodes": (min(episodes), max(episodes)) if episodes else None,
+            "median_quiet_s": _median(quiet + [float("inf")] * over), "quiet_s": (min(quiet), max(quiet)) if quiet else None,
+            "within_180_quiet_s": sum(q <= 180 for q in quiet), "load": (min(loads), max(loads)) if loads else None,
+            "budget_episodes": runs[0].extras.get("budget_episodes") if runs else None}
+
+
+def race_table(runs: dict | None = None) -> list[dict]:
+    """``race_row`` of every saved method (or of ``runs``, as ``saved_runs`` gives them)."""
+    runs = saved_runs() if runs is None else runs
+    return [race_row(method, results) for method, results in runs.items()]
+
+
+def _span(pair, digits: int = 0) -> str:
+    return "-" if pair is None else f"{pair[0]:.{digits}f}-{pair[1]:.{digits}f}"
+
+
+def _value(x, digits: int = 0) -> str:
+    return "> budget" if x == float("inf") else "-" if x != x else f"{x:.{digits}f}"
+
+
+def print_tables(runs: dict | None = None, stream=sys.stdout) -> None:
+    """The table of benchmarks/README.md (markdown), one row per saved method."""
+    print("| method | seeds | passed the Trot | median (range) wall s | median (range) episodes | "
+          "median (range) quiet-equivalent s | within 180 quiet s | load average |", file=stream)
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |", file=stream)
+    for row in race_table(runs):
+        print(f"| {row['method']} | {row['runs']} | {row['passed']} | {_value(row['median_wall_s'])} "
+              f"({_span(row['wall_s'])}) | {_value(row['median_episodes'])} ({_span(row['episodes'])}) | "
+              f"{_value(row['median_quiet_s'])} ({_span(row['quiet_s'])}) | {row['within_180_quiet_s']} | "
+              f"{_span(row['load'], 1)} |", file=stream)
+
+
+def paper_ga_reach(runs: dict | None = None) -> str:
+    """How often the paper's own GA reaches its own Trot: the saved races and the saved long run, in one sentence."""
+    races = (saved_runs() if runs is None else runs).get("paper-ga", [])
+    long_run = load_result("paper_ga_trot_seed1")
+    best = max(r["best_fitness"] for r in long_run.history if r["best_fitness"] is not None)
+    budget = races[0].extras.get("budget_episodes") if races else None
+    bests = ", ".join(f"{r.best_fitness:.2f}" for r in races)
+    return (f"The paper's GA passed its own Trot ({TROT_FITNESS:.3f}) in {sum(_passed(r) for r in races)} of "
+            f"{len(races)} runs from scratch within {budget} evaluations each (300 quiet-equivalent seconds; "
+            f"best fitness reached: {bests or 'none'}), and the saved run paper_ga_trot_seed1 "
+            f"({len(long_run.history)} generations, {long_run.evaluations} evaluations) "
+            f"{'passed it' if best > TROT_FITNESS else f'ended at {best:.2f}, below it'}.")

@@ -1,0 +1,159 @@
+"""The ``live`` method and its parts: screened rollouts, the fitness cache, named methods, the notebook-06 API."""
+
+import io
+import math
+
+import numpy as np
+import pytest
+
+from quadlib.bounds import GeneBounds
+from quadlib.errors import ConfigError
+from quadlib.evolution import Limits, SerialEvaluator, WorldSpec, evolve
+from quadlib.evolution.methods import EVOLVE_METHODS, TROT_FITNESS, method_settings
+from quadlib.evolution.screening import ScreenedEvaluator
+from quadlib.worlds.spec import fitness_of
+from quadlib.worlds.world3d import World3D
+
+SHORT_3D = WorldSpec("3d", steps=500)  # a short exact episode: the same loop, fewer steps
+FLAT_2D = WorldSpec("2d", steps=300)
+
+
+def genomes(n, seed=0):
+    return GeneBounds.paper(frequency=0.12).sample(np.random.default_rng(seed), n)
+
+
+@pytest.fixture(scope="module")
+def world():
+    with World3D() as w:
+        yield w
+
+
+def test_a_screened_rollout_that_goes_on_ends_at_the_bits_of_the_full_one(world):
+    genome = genomes(1)[0]
+    position, ran = world.final_position_screened(genome, 500, 350, keep=lambda p: True)
+    assert ran == 500 and position.tolist() == world.final_position(genome, steps=500).tolist()
+
+
+def test_a_screened_rollout_that_stops_holds_the_first_steps_of_the_full_one(world):
+    genome = genomes(1)[0]
+    position, ran = world.final_position_screened(genome, 500, 350, keep=lambda p: False)
+    assert ran == 350 and position.tolist() == world.final_position(genome, steps=350).tolist()
+
+
+def test_a_check_step_outside_the_episode_is_refused(world):
+    with pytest.raises(Exception, match="check_step"):
+        world.final_position_screened(genomes(1)[0], 500, 100, keep=lambda p: True)
+
+
+def test_every_fitness_the_screened_evaluator_reports_is_the_full_episodes():
+    batch = genomes(8)
+    exact = SerialEvaluator(SHORT_3D).evaluate(batch)
+    screened = ScreenedEvaluator(SerialEvaluator(SHORT_3D), SHORT_3D, check_step=350, keep_fraction=0.5)
+    screened.evaluate(batch[:4])  # sets the threshold for the next batch
+    values = screened.evaluate(batch)
+    kept = np.isfinite(values)
+    assert 0 < kept.sum() < len(batch)
+    assert values[kept].tolist() == exact[kept].tolist()
+
+
+def test_screened_out_genomes_cost_part_of_an_episode():
+    screened = ScreenedEvaluator(SerialEvaluator(SHORT_3D), SHORT_3D, check_step=350, keep_fraction=0.5)
+    screened.evaluate(genomes(4))
+    screened.evaluate(genomes(4, seed=1))
+    assert screened.screened > 0 and screened.episodes == pytest.approx(8 - screened.screened * 150 / 500)
+
+
+def test_a_genome_seen_before_is_answered_from_the_cache_without_a_simulation():
+    screened = ScreenedEvaluator(SerialEvaluator(FLAT_2D), FLAT_2D)
+    batch = genomes(3)
+    first = screened.evaluate(batch)
+    again = screened.evaluate(np.vstack([batch[1], batch[1]]))
+    assert again.tolist() == [first[1], first[1]]
+    assert (screened.evaluations, screened.hits, screened.costs[-2:]) == (3, 2, [0.0, 0.0])
+
+
+def test_the_live_methods_best_fitness_is_what_a_fresh_simulation_of_its_genome_gives():
+    result = evolve(SHORT_3D, method="live", seed=2, generations=2, stream=None,
+                    method_options={"population": 8, "pairs": 3, "check_step": 350})
+    assert result.best_fitness == fitness_of(SHORT_3D, result.best_genome)
+
+
+def test_live_rows_count_simulations_episodes_and_screened_genomes():
+    result = evolve(SHORT_3D, method="live", seed=2, generations=2, stream=None,
+                    method_options={"population": 8, "pairs": 3, "check_step": 350})
+    last = result.history[-1]
+    assert {"episodes", "cache_hits", "screened"} <= set(last)
+    assert last["episodes"] < last["evaluations"] and last["nonfinite"] == 0
+
+
+def test_a_target_records_the_exact_evaluation_that_first_reached_it():
+    options = {"population": 6}
+    free = evolve(FLAT_2D, method="gaussian-ga", seed=1, generations=6, stream=None, method_options=options)
+    target = free.best_fitness  # reached by the same run, first at this generation:
+    first = next(r["generation"] for r in free.history if r["best_fitness"] >= target)
+    result = evolve(FLAT_2D, method="gaussian-ga", seed=1, target=target, generations=6, stream=None,
+                    method_options=options)
+    reached, rows = result.extras["reached"], result.history
+    assert (reached["fitness"], reached["generation"], len(rows)) == (target, first, first + 1)
+    before = rows[first - 1]["evaluations"] if first else 0
+    assert before < reached["evaluations"] <= rows[first]["evaluations"]
+    assert reached["episodes"] == reached["evaluations"]
+
+
+def test_an_episode_budget_stops_the_run():
+    result = evolve(FLAT_2D, method="live", seed=1, episodes=10, stream=None, method_options={"population": 4})
+    assert result.extras["stopped_by"] == "episodes" and result.history[-1]["episodes"] >= 10
+
+
+def test_the_old_call_still_runs_the_papers_ga_for_20_generations_by_default():
+    result = evolve(FLAT_2D, seed=1, stream=None, config=None)
+    assert len(result.history) == 20 and result.config["method"] == "paper-ga"
+
+
+def test_an_unknown_method_or_setting_is_a_config_error_naming_it():
+    with pytest.raises(ConfigError, match="nope"):
+        method_settings("nope")
+    with pytest.raises(ConfigError, match="sigma"):
+        method_settings("live", sigma=2)
+
+
+def test_live_keeps_no_checkpoints(tmp_path):
+    with pytest.raises(ConfigError, match="checkpoint"):
+        evolve(FLAT_2D, method="live", generations=1, checkpoint=tmp_path / "c.json", stream=None)
+
+
+def test_limits_take_an_episode_budget():
+    assert Limits(episodes=5).reached(0, 3, 0.0, math.nan, episodes=5.5) == "episodes"
+    assert Limits(episodes=5).reached(0, 3, 0.0, math.nan) is None
+
+
+def test_the_trot_fitness_is_the_reference_positions():
+    assert TROT_FITNESS == pytest.approx(9.0576, abs=1e-4)
+    assert set(EVOLVE_METHODS) >= {"paper-ga", "gaussian-ga", "cmaes", "live"}
+
+
+# -- notebook 06's API ---------------------------------------------------------------------------
+def test_beat_the_trot_runs_live_with_a_plain_progress_line(monkeypatch):
+    from quadlib.course.experiments import live
+    monkeypatch.setattr(live, "WorldSpec", lambda: FLAT_2D)
+    out = io.StringIO()
+    result = live.beat_the_trot(seconds=0.01, seed=1, workers=1, stream=out)
+    assert result.config["method"] == "live" and result.extras["reached"] is None
+    line = out.getvalue().splitlines()[0]
+    assert "generation" in line and "Trot 9.058" in line and "\r" not in out.getvalue()
+
+
+def test_plot_race_draws_the_run_the_trot_and_a_saved_run():
+    import matplotlib
+    matplotlib.use("Agg")
+    from quadlib.evolution import load_result
+    from quadlib.viz.evolution_plots import plot_race
+    result = evolve(FLAT_2D, method="live", seed=1, generations=2, stream=None, method_options={"population": 4})
+    ax = plot_race(result, saved=load_result("paper_ga_trot_seed1"))
+    assert len(ax.lines) == 3 and ax.lines[2].get_ydata()[0] == TROT_FITNESS
+
+
+def test_success_rate_of_a_method_with_no_saved_runs_says_which_are_saved():
+    from quadlib.course.experiments.live import success_rate
+    with pytest.raises(KeyError, match="no saved runs"):
+        success_rate("nope")

@@ -188,3 +188,15 @@ def test_the_notebook_never_names_what_solves_its_exercises():
     cells = nbformat.read(NOTEBOOK, as_version=4).cells
     named = {name: [i for i, c in enumerate(cells) if name in c.source] for name in nb06.SOLVED_BY}
     assert not any(named.values()), {name: where for name, where in named.items() if where}
+
+
+def test_a_failed_pool_is_checked_again(capsys, monkeypatch):
+    assert nb06.check_evaluate_in_pool(serial_list) is False
+    capsys.readouterr()
+
+    def probe_again():
+        raise RuntimeError("the probe ran again")
+
+    monkeypatch.setattr(nb06, "probe_batch", probe_again)
+    assert nb06.check_evaluate_in_pool(serial_list) is False
+    assert "the probe ran again" in capsys.readouterr().out

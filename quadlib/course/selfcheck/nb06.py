@@ -28,7 +28,9 @@ these exercises; the notebook never mentions them.
 
 from __future__ import annotations
 
+import contextlib
 import copy
+import io
 import math
 import os
 import time
@@ -256,31 +258,28 @@ def _pool_body(fn, workers: int = 2):
     return body
 
 
-_pool_verdicts: dict = {}  # function -> (passed, report): checking one starts processes, so once is enough
+_pool_passed: dict = {}  # function -> its report: checking one starts processes, so a pass is kept
 
 
 def check_evaluate_in_pool(evaluate_in_pool) -> bool:
     """Check the student's ``evaluate_in_pool(spec, genomes, workers=2)``; prints what passes or what to fix.
 
-    The verdict for one function object is kept (the check starts processes); a redefined
-    function is a new object and is checked afresh.
+    A pass is kept for that function object (the check starts processes): the fallback's
+    quiet re-check does not start them again. A redefined function is a new object, checked
+    afresh, and so is one that failed.
     """
-    import contextlib
-    import io
-
     try:
-        if evaluate_in_pool in _pool_verdicts:
-            passed, text = _pool_verdicts[evaluate_in_pool]
-            print(text, end="")
-            return passed
+        if evaluate_in_pool in _pool_passed:
+            print(_pool_passed[evaluate_in_pool], end="")
+            return True
     except TypeError:  # not hashable: not a function either; check_function says so
         pass
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
         passed = check_function(POOL_TITLE, evaluate_in_pool, "evaluate_in_pool(spec, genomes, workers=2)",
                                 _pool_body)
-    if callable(evaluate_in_pool):
-        _pool_verdicts[evaluate_in_pool] = (passed, out.getvalue())
+    if passed:
+        _pool_passed[evaluate_in_pool] = out.getvalue()
     print(out.getvalue(), end="")
     return passed
 

@@ -6,6 +6,7 @@ The sub-command names and their JSON outputs are a contract (instructors' script
 - ``reproduce --out DIR [--no-gif]``: the four paper gaits, a table, DIR/paper_gaits.json, DIR/<gait>.gif
 - ``simulate NAME_OR_JSON_FILE [--steps N] [--json] [--world 3d|2d]``: see ``quadlib.cli.simulate``
 - ``evolve ...``: see ``quadlib.cli.evolve``
+- ``course build --out DIR``, ``course grade ...``: the student edition and autograders, see ``quadlib.cli.course``
 - ``sweep2d``, ``ga-baseline``, ``sensitivity``, ``beyond {coevolve,compare,robust,fidelity}``: the
   experiments behind the notebooks' saved results, see ``quadlib.cli.experiments``
 
@@ -19,7 +20,7 @@ from __future__ import annotations
 import sys
 
 from quadlib import __version__
-from quadlib.cli import experiments, simulate
+from quadlib.cli import course, experiments, simulate
 from quadlib.cli.args import EXIT_BAD_INPUT, CliError, Parser
 from quadlib.errors import ConfigError, EvaluationError, GaitError, ResultError
 
@@ -37,6 +38,7 @@ def build_parser() -> Parser:
     from quadlib.cli import evolve as cli_evolve
     cli_evolve.add_parser(sub)
     experiments.add_parsers(sub)
+    course.add_parser(sub)
     return parser
 
 

@@ -1,0 +1,252 @@
+"""The course's two editions, built from its masters with Otter Assign (otter-grader 7).
+
+The committed notebooks are otter masters (format v1: a raw ``# ASSIGNMENT CONFIG`` first cell,
+questions between raw ``# BEGIN QUESTION`` / ``# END QUESTION`` cells). ``build_course(out)``
+runs ``otter assign`` on each and writes::
+
+    out/student/NN-name.ipynb      the student edition: solutions replaced by ``...``, outputs cleared
+    out/autograder/NN-name.zip     its autograder, for ``otter run -a`` (otter's timestamped name, renamed)
+    out/solutions/NN-name.ipynb    the master with its tests taken out: the instructor's copy (full marks)
+    out/README.md                  how to hand the editions out and grade them
+
+Otter's own tests of the solutions are skipped (``--no-run-tests``): CI runs every master under nbval.
+Two mistakes otter itself lets through are refused first, naming the notebook: a master whose first
+cell is not the ASSIGNMENT CONFIG raw cell, and an auto-graded question without a test.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import nbformat
+
+import quadlib
+from quadlib.errors import ConfigError
+from quadlib.io import check_writable_folder
+
+CONFIG_MARK = "# ASSIGNMENT CONFIG"
+PREDICTION_MARK = "**Predict, then run.**"
+MASTER_NAME = re.compile(r"^(\d{2})-[a-z0-9-]+\.ipynb$")
+EDITIONS = ("student", "autograder", "solutions")
+_MARKER = re.compile(r"^\s*#\s*(BEGIN|END)\s+(QUESTION|SOLUTION|TESTS|PROMPT)\b", re.IGNORECASE)
+
+
+@dataclass
+class Question:
+    """One otter question of a master: its name, points, whether graded by hand, its test cells."""
+
+    name: str
+    points: float | None = None
+    manual: bool = False
+    tests: int = 0  # code cells between BEGIN TESTS and END TESTS
+
+
+@dataclass
+class Master:
+    """A master notebook and what it asks: its questions (in order) and its predictions."""
+
+    path: Path
+    questions: list[Question] = field(default_factory=list)
+    predictions: int = 0
+
+    @property
+    def number(self) -> str:
+        return self.path.name[:2]
+
+    @property
+    def exercises(self) -> list[Question]:
+        """The auto-graded questions."""
+        return [q for q in self.questions if not q.manual]
+
+    @property
+    def questionnaire(self) -> list[Question]:
+        """The questions graded by hand (``manual: true``)."""
+        return [q for q in self.questions if q.manual]
+
+    def summary(self) -> str:
+        points = sum(q.points or 0 for q in self.exercises)
+        return (f"{self.path.stem}: {len(self.exercises)} exercises ({points:g} points), "
+                f"{self.predictions} predictions, {len(self.questionnaire)} questionnaire questions")
+
+
+def marker(cell) -> tuple[str, str] | None:
+    """``("BEGIN", "QUESTION")`` etc. for an otter raw marker cell, else None."""
+    if cell.cell_type != "raw":
+        return None
+    found = _MARKER.match(cell.source)
+    return (found.group(1).upper(), found.group(2).upper()) if found else None
+
+
+def _question_config(cell, where: str) -> Question:
+    import yaml  # comes with otter-grader
+
+    text = cell.source.split("\n", 1)[1] if "\n" in cell.source else ""
+    try:
+        config = yaml.safe_load(text) or {}
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{where}: a BEGIN QUESTION cell is not YAML: {' '.join(str(exc).split())}") from None
+    if not isinstance(config, dict) or not config.get("name"):
+        raise ConfigError(f"{where}: a BEGIN QUESTION cell has no 'name:'")
+    return Question(str(config["name"]), config.get("points"), bool(config.get("manual", False)))
+
+
+def read_master(path) -> Master:
+    """Read a master and check what otter does not: the config cell first, a test for every graded question."""
+    path = Path(path)
+    nb = nbformat.read(path, as_version=4)
+    if not nb.cells or nb.cells[0].cell_type != "raw" or not nb.cells[0].source.lstrip().startswith(CONFIG_MARK):
+        raise ConfigError(f"{path.name}: the first cell must be the raw '{CONFIG_MARK}' cell of an otter master")
+    master = Master(path)
+    current, in_tests = None, False
+    for cell in nb.cells[1:]:
+        mark = marker(cell)
+        if mark == ("BEGIN", "QUESTION"):
+            current = _question_config(cell, path.name)
+            master.questions.append(current)
+        elif mark == ("END", "QUESTION"):
+            current = None
+        elif mark in (("BEGIN", "TESTS"), ("END", "TESTS")):
+            in_tests = mark[0] == "BEGIN"
+        elif in_tests and current is not None and cell.cell_type == "code":
+            current.tests += 1
+        elif cell.cell_type == "markdown" and cell.source.lstrip().startswith(PREDICTION_MARK):
+            master.predictions += 1
+    untested = [q.name for q in master.exercises if q.tests == 0]
+    if untested:
+        raise ConfigError(f"{path.name}: question {', '.join(untested)} has no test (add a BEGIN TESTS block, "
+                          "or 'manual: true' if it is graded by hand)")
+    return master
+
+
+def masters_folder(folder=None) -> Path:
+    """The folder of the course's masters: ``folder`` if given, else ``notebooks/`` beside the package
+    (a source checkout; an installed wheel ships no notebooks)."""
+    found = Path(folder) if folder is not None else Path(quadlib.__file__).resolve().parent.parent / "notebooks"
+    if not found.is_dir() or not any(found.glob("*.ipynb")):
+        where = "" if folder is not None else " (quadlib is not a source checkout with notebooks/ beside the package)"
+        raise ConfigError(f"no course notebooks in {found}{where}; give the masters' folder with --masters DIR")
+    return found
+
+
+def find_masters(folder=None, numbers=None) -> list[Path]:
+    """The masters ``NN-name.ipynb`` in ``masters_folder(folder)``, all or those numbered ``numbers``."""
+    folder = masters_folder(folder)
+    masters = sorted(p for p in folder.glob("*.ipynb") if MASTER_NAME.match(p.name))
+    if not numbers:
+        return masters
+    wanted = [f"{int(n):02d}" if str(n).isdigit() else str(n) for n in numbers]
+    have = {p.name[:2]: p for p in masters}
+    unknown = [n for n in wanted if n not in have]
+    if unknown:
+        raise ConfigError(f"no notebook numbered {', '.join(unknown)} in {folder} (there are {', '.join(have)})")
+    return [have[n] for n in dict.fromkeys(wanted)]
+
+
+def _otter_assign():
+    try:
+        from otter.assign import main
+    except ImportError:
+        raise ConfigError("otter-grader is not installed: pip install 'quadlib[course]' "
+                          "(or the pinned environment.txt)") from None
+    return main
+
+
+def clear_outputs(path: Path) -> None:
+    """Clear a notebook's outputs and execution counts, in place."""
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        if cell.cell_type == "code":
+            cell.outputs, cell.execution_count = [], None
+    nbformat.write(nb, path)
+
+
+def assign_one(master: Master, out: Path, assign) -> None:
+    """Run otter assign on one master into a scratch folder in ``out``, then file its three editions."""
+    stem = master.path.stem
+    with tempfile.TemporaryDirectory(prefix=f".assign-{master.number}-", dir=out) as scratch:
+        try:
+            assign(str(master.path), scratch, no_run_tests=True, no_pdfs=True)
+        except Exception as exc:  # otter's errors are of every kind; the user needs one line
+            raise ConfigError(f"{master.path.name}: otter assign failed: {type(exc).__name__}: {exc}") from None
+        made = Path(scratch)
+        zips = sorted((made / "autograder").glob(f"{stem}-autograder_*.zip"))
+        if not zips or not (made / "student" / master.path.name).is_file():
+            raise ConfigError(f"{master.path.name}: otter assign wrote no student edition or autograder zip")
+        shutil.move(made / "student" / master.path.name, out / "student" / master.path.name)
+        shutil.move(zips[-1], out / "autograder" / f"{stem}.zip")
+        shutil.move(made / "autograder" / master.path.name, out / "solutions" / master.path.name)
+    clear_outputs(out / "student" / master.path.name)
+
+
+def build_course(out, masters=None, numbers=None, progress=None) -> list[Master]:
+    """Build the student edition and the autograder of each master (all, or those numbered ``numbers``)
+    into ``out`` (see the module docstring). Every master is read and checked before otter runs."""
+    out = check_writable_folder(out, "course build folder")
+    read = [read_master(path) for path in find_masters(masters, numbers)]
+    assign = _otter_assign()
+    for edition in EDITIONS:
+        (out / edition).mkdir(exist_ok=True)
+    for master in read:
+        assign_one(master, out, assign)
+        if progress is not None:
+            print(master.summary(), file=progress, flush=True)
+    (out / "README.md").write_text(instructions(read))
+    return read
+
+
+def instructions(masters: list[Master]) -> str:
+    """The README written beside the editions: what each folder holds, how to hand out and grade."""
+    rows = "\n".join(f"| {m.path.stem} | {len(m.exercises)} ({sum(q.points or 0 for q in m.exercises):g} points) "
+                     f"| {m.predictions} | {len(m.questionnaire)} |" for m in masters)
+    example = masters[0].path.stem if masters else "01-name"
+    return f"""# The course's editions
+
+Built by `quadlib course build` (Otter Assign, otter-grader 7) from the course's master notebooks.
+
+| folder | what it holds |
+|---|---|
+| `student/` | the notebooks to hand out: solutions replaced by `...`, questionnaire answers removed, no outputs |
+| `autograder/` | one autograder per notebook (`NN-name.zip`), for `otter run` |
+| `solutions/` | the masters without their test cells: the instructor's copy (it grades at full marks) |
+
+| notebook | graded exercises | predictions | questionnaire (graded by hand) |
+|---|---|---|---|
+{rows}
+
+## Hand out
+
+Give students the files in `student/`. They need the course's environment (quadlib and otter-grader
+installed, a `python3` Jupyter kernel). A student edition runs top to bottom as it is: where an
+exercise is unfinished, the cells after it use the reference implementation and say so.
+`grader.check("name")` cells run the public tests of an exercise inside the notebook.
+
+## Collect
+
+Ask for the notebook back under its own name (`{example}.ipynb`: otter's first cell opens the
+notebook by that name), one folder per student, e.g. `submissions/alice/{example}.ipynb`.
+
+## Grade
+
+One submission, with otter itself (the results folder must exist):
+
+```bash
+mkdir -p RESULTS
+otter run -a autograder/{example}.zip -o RESULTS SUBMISSION.ipynb
+```
+
+`RESULTS/results.json` lists every auto-graded question with its `score` and `max_score` (hidden tests
+included) and the output of each failed test. Several submissions at once, each in its own results
+folder named after the student's folder:
+
+```bash
+quadlib course grade --autograder autograder/{example}.zip --out RESULTS submissions/*/{example}.ipynb
+```
+
+It prints one line per submission (total and per question) and writes `RESULTS/<student>/results.json`.
+Grading runs each notebook from the top (a minute or two each). The questionnaire questions
+(`manual: true`) are not in `results.json`: read the answers in the submitted notebook.
+"""

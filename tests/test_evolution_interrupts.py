@@ -57,6 +57,41 @@ def test_ctrl_c_after_the_checkpoint_is_written_reports_that_generation(tmp_path
     assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 2
 
 
+class SigintAt(SerialEvaluator):
+    """The sphere, sending this process ``times`` real SIGINTs in the middle of the ``at``-th evaluate call."""
+
+    def __init__(self, at: int, times: int = 1):
+        super().__init__(SPHERE)
+        self.at, self.times, self.calls = at, times, 0
+
+    def evaluate(self, genomes):
+        if self.calls == self.at:
+            for _ in range(self.times):
+                os.kill(os.getpid(), signal.SIGINT)
+                time.sleep(0.05)  # the handler runs between two bytecodes of this thread
+        self.calls += 1
+        return super().evaluate(genomes)
+
+
+def test_a_first_ctrl_c_stops_at_the_end_of_the_generation_under_way_and_saves_it(tmp_path):
+    path = tmp_path / "run.ckpt.json"
+    with pytest.raises(RunInterrupted) as stop:
+        evolve(SPHERE, generations=5, seed=1, evaluator=SigintAt(2), checkpoint=path, stream=None)
+    assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 3
+
+
+def test_a_second_ctrl_c_stops_at_once(tmp_path):
+    path = tmp_path / "run.ckpt.json"
+    with pytest.raises(RunInterrupted) as stop:
+        evolve(SPHERE, generations=5, seed=1, evaluator=SigintAt(2, times=2), checkpoint=path, stream=None)
+    assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 2
+
+
+def test_a_run_restores_python_s_ctrl_c_handler():
+    evolve(SPHERE, generations=2, seed=1, stream=None)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
 def test_an_interrupted_run_resumes_to_the_uninterrupted_result(tmp_path):
     path = tmp_path / "run.ckpt.json"
     straight = evolve(SPHERE, generations=5, seed=2, stream=None)
@@ -87,7 +122,6 @@ def test_a_killed_worker_names_the_generation_and_leaves_a_checkpoint_that_resum
     assert without_timing(resumed.history) == without_timing(straight.history)
 
 
-@pytest.mark.xfail(strict=False, reason="open defect: about 1 run in 6 here, Ctrl-C of a serial 2D evolve aborts (SIGABRT) or hangs instead of printing the resume command; the checkpoint stays consistent")
 def test_ctrl_c_on_the_command_line_prints_the_resume_command_and_exits_130(tmp_path):
     out, ckpt = tmp_path / "run.json", tmp_path / "run.ckpt.json"
     command = [sys.executable, "-m", "quadlib", "evolve", "--world", "2d", "--steps", "200", "--population", "4",

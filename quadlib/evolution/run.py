@@ -16,16 +16,22 @@ without touching it.
 
 Stopping: Ctrl-C (``KeyboardInterrupt``) comes out as ``RunInterrupted`` (still a
 ``KeyboardInterrupt``) naming the checkpoint and the generations it holds: the last
-completed one, never half a generation. A worker that dies comes out as
+completed one, never half a generation. Run from the main thread, the first Ctrl-C waits for
+the end of the generation under way (and its checkpoint), so that the signal never lands inside
+the engine's step or the checkpoint's write (a KeyboardInterrupt raised in pymunk's callbacks
+could abort the process); a second Ctrl-C stops at once. A worker that dies comes out as
 ``WorkerDiedError`` naming the generation and the checkpoint left intact.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import numbers
+import signal
 import sys
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -104,6 +110,32 @@ class EvolutionResult:
         return [r["best_fitness"] for r in self.history]
 
 
+@contextlib.contextmanager
+def _ctrl_c_at_generation_end(stream):
+    """Defer Ctrl-C to the end of the generation: yields ``pending()``, True once Ctrl-C was pressed.
+
+    Only where Python's own SIGINT handler is in place and this is the main thread (elsewhere a
+    handler cannot be set, or is someone else's): there a second Ctrl-C raises at once.
+    """
+    if (threading.current_thread() is not threading.main_thread()
+            or signal.getsignal(signal.SIGINT) is not signal.default_int_handler):
+        yield lambda: False
+        return
+    pressed = []
+
+    def handler(signum, frame):
+        if pressed:
+            raise KeyboardInterrupt
+        pressed.append(signum)
+        if stream is not None:
+            print("Ctrl-C: stopping at the end of this generation (Ctrl-C again to stop now)", file=stream, flush=True)
+    signal.signal(signal.SIGINT, handler)
+    try:
+        yield lambda: bool(pressed)
+    finally:
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 def _start(spec, config, seed, checkpoint, resume) -> GeneticAlgorithm:
     if not resume:
         return GeneticAlgorithm(config, seed=seed)
@@ -157,13 +189,18 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     settings = run_settings(spec, config, seed)
     ga = _start(spec, config, seed, checkpoint, resume)
     first, before = ga.generation, elapsed_before(ga.history)
-    save = None if checkpoint is None else (lambda opt: save_checkpoint(checkpoint, settings, opt.state_dict()))
     own = evaluator is None
     if own:
         evaluator = make_evaluator(spec, workers=workers, client=client)
     try:
-        run = drive(ga, evaluator, Limits(generations=generations), stream=stream, callback=callback,
-                    after_tell=save, failure_note=lambda opt: _kept(checkpoint, opt))
+        with _ctrl_c_at_generation_end(stream) as ctrl_c:
+            def after_tell(opt):
+                if checkpoint is not None:
+                    save_checkpoint(checkpoint, settings, opt.state_dict())
+                if ctrl_c() and opt.generation < generations:  # pressed in the last one: the run is done
+                    raise KeyboardInterrupt
+            run = drive(ga, evaluator, Limits(generations=generations), stream=stream, callback=callback,
+                        after_tell=after_tell, failure_note=lambda opt: _kept(checkpoint, opt))
     except KeyboardInterrupt:
         raise RunInterrupted(ga.generation, checkpoint, saved_generations(checkpoint)) from None
     finally:

@@ -25,10 +25,13 @@ class CtrlCAt(SerialEvaluator):
 
     def evaluate(self, genomes):
         if self.calls == self.at:
-            super().evaluate(genomes[: len(genomes) // 2])  # half the generation done
-            raise KeyboardInterrupt
+            self.interrupt(genomes)
         self.calls += 1
         return super().evaluate(genomes)
+
+    def interrupt(self, genomes):
+        super().evaluate(genomes[: len(genomes) // 2])  # half the generation done
+        raise KeyboardInterrupt
 
 
 def test_ctrl_c_in_a_generation_leaves_the_last_completed_one_on_disk(tmp_path):
@@ -57,20 +60,17 @@ def test_ctrl_c_after_the_checkpoint_is_written_reports_that_generation(tmp_path
     assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 2
 
 
-class SigintAt(SerialEvaluator):
-    """The sphere, sending this process ``times`` real SIGINTs in the middle of the ``at``-th evaluate call."""
+class SigintAt(CtrlCAt):
+    """The sphere, sending this process ``times`` real SIGINTs at the start of the ``at``-th evaluate call."""
 
     def __init__(self, at: int, times: int = 1):
-        super().__init__(SPHERE)
-        self.at, self.times, self.calls = at, times, 0
+        super().__init__(at)
+        self.times = times
 
-    def evaluate(self, genomes):
-        if self.calls == self.at:
-            for _ in range(self.times):
-                os.kill(os.getpid(), signal.SIGINT)
-                time.sleep(0.05)  # the handler runs between two bytecodes of this thread
-        self.calls += 1
-        return super().evaluate(genomes)
+    def interrupt(self, genomes):
+        for _ in range(self.times):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)  # the handler runs between two bytecodes of this thread
 
 
 def test_a_first_ctrl_c_stops_at_the_end_of_the_generation_under_way_and_saves_it(tmp_path):

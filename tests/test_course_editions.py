@@ -155,9 +155,13 @@ def report(pytestconfig):
 
 @pytest.fixture(scope="session")
 def editions(tmp_path_factory, report):
-    """Each master's editions, built one notebook at a time (a broken master fails its own tests only):
-    {number: the build folder, or the build's error line}."""
+    """Each master's editions: {number: the build folder, or the build's error line}. One build of the whole
+    course; if it fails, one build per notebook, so that a broken master fails its own tests only."""
     out = tmp_path_factory.mktemp("course-editions")
+    seconds, error = quadlib_course("build", "--out", out / "course", "--masters", MASTERS_DIR)
+    report(f"built {len(MASTERS)} notebooks in {seconds:.0f} s" + (f": {error}" if error else ""))
+    if error is None:
+        return {path.name[:2]: out / "course" for path in MASTERS}
 
     def build(path):
         seconds, error = quadlib_course("build", "--out", out / path.stem, "--masters", MASTERS_DIR,

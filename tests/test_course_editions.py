@@ -192,6 +192,15 @@ def test_the_student_edition_has_no_solution_markers_or_outputs(editions, path):
     assert not [c for c in nb if c.cell_type == "code" and c.outputs]
 
 
+def mentions(cell, name: str) -> bool:
+    """A code cell that has ``name`` as a word, or a markdown cell that has it in a code span (`...`): prose
+    may say "targets" as an English word, not `targets` as a function's name."""
+    word = re.compile(rf"\b{re.escape(name)}\b")
+    if cell.cell_type == "code":
+        return bool(word.search(cell.source))
+    return any(word.search(span) for span in re.findall(r"`([^`]+)`", cell.source))
+
+
 @each_master
 def test_the_student_edition_never_names_a_function_that_solves_an_exercise(editions, path):
     module = importlib.import_module(f"quadlib.course.selfcheck.nb{path.name[:2]}")
@@ -199,7 +208,7 @@ def test_the_student_edition_never_names_a_function_that_solves_an_exercise(edit
         pytest.skip(f"{module.__name__} declares no SOLVED_BY yet (the names of the library functions that "
                     "solve its exercises)")
     found = {name: i for i, cell in enumerate(cells(edition(editions, path))) for name in module.SOLVED_BY
-             if re.search(rf"\b{re.escape(name)}\b", cell.source)}
+             if mentions(cell, name)}
     assert not found, f"{path.name}: the student edition names {found} (name: cell), which solve its exercises"
 
 

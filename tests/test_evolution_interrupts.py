@@ -25,10 +25,13 @@ class CtrlCAt(SerialEvaluator):
 
     def evaluate(self, genomes):
         if self.calls == self.at:
-            super().evaluate(genomes[: len(genomes) // 2])  # half the generation done
-            raise KeyboardInterrupt
+            self.interrupt(genomes)
         self.calls += 1
         return super().evaluate(genomes)
+
+    def interrupt(self, genomes):
+        super().evaluate(genomes[: len(genomes) // 2])  # half the generation done
+        raise KeyboardInterrupt
 
 
 def test_ctrl_c_in_a_generation_leaves_the_last_completed_one_on_disk(tmp_path):
@@ -55,6 +58,38 @@ def test_ctrl_c_after_the_checkpoint_is_written_reports_that_generation(tmp_path
     with pytest.raises(RunInterrupted) as stop:
         evolve(SPHERE, generations=5, seed=1, checkpoint=path, callback=ctrl_c, stream=None)
     assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 2
+
+
+class SigintAt(CtrlCAt):
+    """The sphere, sending this process ``times`` real SIGINTs at the start of the ``at``-th evaluate call."""
+
+    def __init__(self, at: int, times: int = 1):
+        super().__init__(at)
+        self.times = times
+
+    def interrupt(self, genomes):
+        for _ in range(self.times):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)  # the handler runs between two bytecodes of this thread
+
+
+def test_a_first_ctrl_c_stops_at_the_end_of_the_generation_under_way_and_saves_it(tmp_path):
+    path = tmp_path / "run.ckpt.json"
+    with pytest.raises(RunInterrupted) as stop:
+        evolve(SPHERE, generations=5, seed=1, evaluator=SigintAt(2), checkpoint=path, stream=None)
+    assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 3
+
+
+def test_a_second_ctrl_c_stops_at_once(tmp_path):
+    path = tmp_path / "run.ckpt.json"
+    with pytest.raises(RunInterrupted) as stop:
+        evolve(SPHERE, generations=5, seed=1, evaluator=SigintAt(2, times=2), checkpoint=path, stream=None)
+    assert stop.value.saved == load_checkpoint(path)["state"]["generation"] == 2
+
+
+def test_a_run_restores_python_s_ctrl_c_handler():
+    evolve(SPHERE, generations=2, seed=1, stream=None)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
 
 
 def test_an_interrupted_run_resumes_to_the_uninterrupted_result(tmp_path):
@@ -87,7 +122,6 @@ def test_a_killed_worker_names_the_generation_and_leaves_a_checkpoint_that_resum
     assert without_timing(resumed.history) == without_timing(straight.history)
 
 
-@pytest.mark.xfail(strict=False, reason="open defect: about 1 run in 6 here, Ctrl-C of a serial 2D evolve aborts (SIGABRT) or hangs instead of printing the resume command; the checkpoint stays consistent")
 def test_ctrl_c_on_the_command_line_prints_the_resume_command_and_exits_130(tmp_path):
     out, ckpt = tmp_path / "run.json", tmp_path / "run.ckpt.json"
     command = [sys.executable, "-m", "quadlib", "evolve", "--world", "2d", "--steps", "200", "--population", "4",

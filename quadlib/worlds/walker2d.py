@@ -327,3 +327,32 @@ class TorqueReader:
 
     def __call__(self) -> np.ndarray:
         return np.array([s.impulse for s in self._servos]) * self._inv_dt
+
+
+# -- one servo on its own ----------------------------------------------------------------
+def servo_response(inertia: float, force: float, target: float, steps: int, dt: float = 1.0 / 240.0,
+                   position_gain: float = POSITION_GAIN, angle: float = 0.0, velocity: float = 0.0):
+    """One body on one servo, alone: its angle (rad) and angular velocity (rad/s) after each step.
+
+    The body (moment of inertia ``inertia``, kg m^2) turns about its centre of gravity, tied to
+    the static world by the walker's servo: a ``GearJoint`` whose phase is ``target`` (rad),
+    ``error_bias`` from ``servo_error_bias(position_gain, dt)`` and ``max_force`` = ``force`` (N*m).
+    No gravity, no damping, no contact: the motor law on its own, as the walker's joints use it.
+    Returns two arrays of ``steps + 1`` values, the first the starting state. Angles are pymunk's
+    (counter-clockwise), with no sign flip: the target is the phase.
+    """
+    if not inertia > 0 or not force >= 0:
+        raise PhysicsError(f"servo_response needs inertia > 0 and force >= 0, got {inertia!r}, {force!r}")
+    space = pymunk.Space()
+    body = pymunk.Body(1.0, float(inertia))
+    body.angle, body.angular_velocity = float(angle), float(velocity)
+    servo = pymunk.GearJoint(space.static_body, body, float(target), 1.0)
+    servo.error_bias = servo_error_bias(position_gain, dt)
+    servo.max_force = float(force)
+    space.add(body, servo)
+    angles, velocities = [body.angle], [body.angular_velocity]
+    for _ in range(int(steps)):
+        space.step(dt)
+        angles.append(body.angle)
+        velocities.append(body.angular_velocity)
+    return np.array(angles), np.array(velocities)

@@ -61,7 +61,7 @@ from typing import Mapping
 import numpy as np
 
 from quadlib.errors import ConfigError, PhysicsError
-from quadlib.gait import Gait, as_gait
+from quadlib.gait import LEGS, Gait, as_gait
 from quadlib.body.morphology import PAPER_BODY, Morphology
 from quadlib.rollout import Rollout
 from quadlib.worlds._pymunk import Loop
@@ -306,4 +306,29 @@ def simulate2d(gait, steps: int = EPISODE_STEPS, morphology=PAPER_BODY, settle_s
 
 
 __all__ = ["EPISODE_STEPS", "PAPER_PHYSICS2D", "Physics2D", "SETTLE_STEPS", "TIME_STEP", "World2D",
-           "pitch_quaternion", "simulate2d"]
+           "foot_track", "pitch_quaternion", "simulate2d"]
+
+
+def foot_track(rollout: Rollout):
+    """Where each foot's end cap is over a 2D rollout: ``(x, y, angle, radius)``.
+
+    ``x``, ``y``: (n, 4) the centre of each lower segment's far end cap (m; y up; paper leg
+    order LH, LF, RH, RF); ``angle``: (n, 4) those segments' pymunk angles (rad,
+    counter-clockwise); ``radius``: the cap's radius (m). The lowest point of the foot is
+    ``radius`` below ``y``; a foot rolling without slipping moves ``x`` by ``-radius * d(angle)``.
+    """
+    try:
+        poses, geometry, names = (rollout.extras[key] for key in ("segment_poses", "geometry", "body_names"))
+    except KeyError:
+        raise PhysicsError("foot_track reads a 2D rollout (World2D.rollout): this one has no segment poses") from None
+    xs, ys, angles, radii = [], [], [], []
+    for leg in LEGS:
+        row = list(names).index(f"{leg}-dist")
+        _, (bx, by), radius = geometry[f"{leg}-dist"]["capsule"]
+        x, y, angle = poses[:, row, 0], poses[:, row, 1], poses[:, row, 2]
+        c, s = np.cos(angle), np.sin(angle)
+        xs.append(x + c * bx - s * by)
+        ys.append(y + s * bx + c * by)
+        angles.append(angle)
+        radii.append(radius)
+    return np.stack(xs, axis=1), np.stack(ys, axis=1), np.stack(angles, axis=1), float(radii[0])

@@ -1,19 +1,34 @@
-"""Self-check for notebook 01's exercise: a joint's target angle.
+"""Self-checks for notebook 01's exercises: a joint's target, the units, a named gait's phases.
 
-The student writes ``joint_target(t, max_angle, offset, phase, frequency)``:
+Exercise 1: the student writes ``joint_target(t, max_angle, offset, phase, frequency)``:
 ``t`` in simulation steps (a number or an array), the angles in degrees as the
 paper's genes are, ``frequency`` in rad/step; it returns radians. The check
 compares it with ``Gait.targets`` on every joint of the four paper gaits, and
 when it differs, names the usual mistake (degrees left unconverted, a scalar-only
 ``math.sin``, ...) by trying each mistake and seeing which one the answer matches.
+``check_joint_target_exact`` then asks for the paper's arithmetic, bit for bit.
+
+Exercise 2 (``check_hz``, ``check_rad_per_step``, ``check_steps_per_cycle``): the
+conversions between rad/step, Hz at a world's time step, and steps per cycle.
+
+Exercise 3 (``check_gait_phases``): the 8 joint phases of a named gait (pronk, pace,
+trot, bound, walk), checked by the relations between the legs, not by one answer.
+
+Each ``use_...`` gives the cells below an exercise the student's function once it
+passes its check, else the reference (``quadlib.course.selfcheck.yours_or_reference``).
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from quadlib.gait import JOINT_NAMES, PAPER_GAITS, load_gait
-from quadlib.course.selfcheck import check_function
+from quadlib.gait import JOINT_NAMES, LEGS, PAPER_GAITS, load_gait
+from quadlib.course.selfcheck import check_function, yours_or_reference
+
+# library names that solve one of the notebook's exercises: the notebook's cells never mention them
+SOLVED_BY = ("targets", "hz", "rad_per_step", "period_steps")
 
 TITLE = "joint_target"
 T = np.arange(0.0, 210.0, 7.0)  # steps since control started: 30 times over a few cycles of each gait
@@ -148,3 +163,209 @@ def _body(fn):
 def check_joint_target(joint_target) -> bool:
     """Check the student's ``joint_target``; prints what passes or what to fix, returns True if all pass."""
     return check_function(TITLE, joint_target, SIGNATURE, _body)
+
+
+# -- exercise 1, hidden part: the paper's arithmetic, bit for bit ---------------------------------
+def _reference_joint_target(t, max_angle, offset, phase, frequency):
+    """The original's arithmetic: degrees * math.pi / 180.0, then sin(t * f + phase) * amp + offset."""
+    t = np.asarray(t, dtype=float)
+    return np.sin(t * frequency + phase * math.pi / 180.0) * (max_angle * math.pi / 180.0) + offset * math.pi / 180.0
+
+
+def check_joint_target_exact(joint_target) -> bool:
+    """The targets equal ``Gait.targets`` bit for bit (the 3D world is chaotic: last bits move the Trot)."""
+
+    def make_body(fn):
+        def body(report):
+            differ = []
+            for gait, joint, params, expected in _cases():
+                got = np.asarray(fn(T.copy(), *params), dtype=float)
+                if got.shape != expected.shape or not _close(got, expected):
+                    report.fail("the values are not yet right: pass the check above (check_joint_target) first.")
+                    return
+                if not np.array_equal(got, expected):
+                    differ.append(f"{gait} {joint}")
+            report.expect(not differ, "it equals the paper's arithmetic bit for bit on every joint.",
+                          f"close, but not bit for bit ({len(differ)} joints differ in their last bits, the first: "
+                          f"{differ[0] if differ else ''}). Use the paper's arithmetic in its order: degrees * math.pi "
+                          "/ 180.0 (np.radians rounds differently), then np.sin(t * frequency + phase) * max_angle "
+                          "+ offset. The walking body is chaotic: a last-bit difference in one target moves the "
+                          "Trot's 3D run by tenths of a metre.")
+        return body
+
+    return check_function("joint_target, bit for bit", joint_target, SIGNATURE, make_body)
+
+
+def use_joint_target(joint_target):
+    """The student's ``joint_target`` once it passes its check, else the reference."""
+    return yours_or_reference("joint_target", joint_target, _reference_joint_target, check_joint_target)
+
+
+# -- exercise 2: units ------------------------------------------------------------------------------
+STEP = 1.0 / 240.0  # s: pybullet's default time step, the paper's
+OTHER_STEP = 1.0 / 1000.0  # s: another world's time step, to see that it is used
+FREQUENCIES = np.array([0.04, 0.12, 0.7616, 1.0])  # rad/step: Boogie, Trot, Speed Boat (rounded), the driver's bound
+
+
+def _reference_hz(frequency, time_step=STEP):
+    return np.asarray(frequency, dtype=float) / (2 * math.pi) / time_step
+
+
+def _reference_rad_per_step(frequency_hz, time_step=STEP):
+    return 2 * math.pi * np.asarray(frequency_hz, dtype=float) * time_step
+
+
+def _reference_steps_per_cycle(frequency):
+    return 2 * math.pi / np.asarray(frequency, dtype=float)
+
+
+def _check_conversion(report, fn, reference, inputs, mistakes, what, cases="at 1/240 s and at 1/1000 s"):
+    """Compare ``fn`` with ``reference`` on ``inputs`` (tuples of arguments); name a modelled mistake."""
+    for args in inputs:
+        got, problem = _as_values(fn(*args), f"{what}{args}")
+        if problem:
+            return report.fail(problem)
+        expected = reference(*args)
+        if got.shape != np.shape(expected):
+            return report.fail(f"{what} for an array of {np.size(args[0])} values returned shape {got.shape}: "
+                               "use numpy arithmetic so that an array in gives an array out.")
+        if not np.allclose(got, expected, rtol=1e-9, atol=0):
+            for message, mistaken in mistakes:
+                if np.allclose(got, mistaken(*args), rtol=1e-9, atol=0):
+                    return report.fail(message)
+            shown = ", ".join(f"{a:.6g}" if np.ndim(a) == 0 else "array" for a in args)
+            return report.fail(f"{what}({shown}): expected {np.ravel(expected)[0]:.6g}, got {np.ravel(got)[0]:.6g}.")
+    return report.expect(True, f"{what} is right, for one value and an array, {cases}.", "")
+
+
+def check_hz(fn) -> bool:
+    """``fn(frequency, time_step=1/240)``: rad/step -> Hz (cycles per second) at that time step."""
+    inputs = [(0.12,), (FREQUENCIES,), (0.12, OTHER_STEP), (FREQUENCIES, OTHER_STEP)]
+    mistakes = [
+        ("one cycle is 2 pi rad: divide by 2 * pi as well (you gave rad per second).", lambda f, dt=STEP: f / dt),
+        ("a time step is seconds per step: divide by it (frequency / (2 pi) cycles per step, / time_step "
+         "steps... per second), do not multiply.", lambda f, dt=STEP: f * dt / (2 * math.pi)),
+        ("use the time_step argument, not a fixed 240 steps per second: another world may step at 1/1000 s.",
+         lambda f, dt=STEP: f * 240 / (2 * math.pi)),
+    ]
+    return check_function("hz_from_rad_per_step", fn, "hz_from_rad_per_step(frequency, time_step=1/240)",
+                          lambda fn: lambda report: _check_conversion(
+                              report, fn, _reference_hz, inputs, mistakes, "hz_from_rad_per_step"))
+
+
+def check_rad_per_step(fn) -> bool:
+    """``fn(frequency_hz, time_step=1/240)``: Hz -> rad/step at that time step."""
+    hz = _reference_hz(FREQUENCIES)
+    inputs = [(2.0,), (hz,), (2.0, OTHER_STEP), (hz, OTHER_STEP)]
+    mistakes = [
+        ("one cycle is 2 pi rad: multiply by 2 * pi as well (you gave cycles per step).", lambda h, dt=STEP: h * dt),
+        ("a step lasts time_step seconds: multiply by it (rad per second * seconds per step), do not divide.",
+         lambda h, dt=STEP: 2 * math.pi * h / dt),
+        ("use the time_step argument, not a fixed 240 steps per second: another world may step at 1/1000 s.",
+         lambda h, dt=STEP: 2 * math.pi * h / 240),
+    ]
+    return check_function("rad_per_step_from_hz", fn, "rad_per_step_from_hz(frequency_hz, time_step=1/240)",
+                          lambda fn: lambda report: _check_conversion(
+                              report, fn, _reference_rad_per_step, inputs, mistakes, "rad_per_step_from_hz"))
+
+
+def check_steps_per_cycle(fn) -> bool:
+    """``fn(frequency)``: rad/step -> simulation steps in one cycle."""
+    inputs = [(0.12,), (FREQUENCIES,)]
+    mistakes = [
+        ("that is cycles per step: a cycle takes 2 pi / frequency steps (invert it).", lambda f: f / (2 * math.pi)),
+        ("one cycle is 2 pi rad, not 1 rad: 2 * pi / frequency.", lambda f: 1 / f),
+        ("the answer counts steps, not seconds: do not divide by 240.", lambda f: 2 * math.pi / f / 240),
+    ]
+    return check_function("steps_per_cycle", fn, "steps_per_cycle(frequency)",
+                          lambda fn: lambda report: _check_conversion(
+                              report, fn, _reference_steps_per_cycle, inputs, mistakes, "steps_per_cycle",
+                              "from the Boogie's 0.04 to the driver's bound of 1 rad/step"))
+
+
+def use_hz(fn):
+    return yours_or_reference("hz_from_rad_per_step", fn, _reference_hz, check_hz)
+
+
+def use_rad_per_step(fn):
+    return yours_or_reference("rad_per_step_from_hz", fn, _reference_rad_per_step, check_rad_per_step)
+
+
+def use_steps_per_cycle(fn):
+    return yours_or_reference("steps_per_cycle", fn, _reference_steps_per_cycle, check_steps_per_cycle)
+
+
+# -- exercise 3: a named gait's phases ---------------------------------------------------------------
+# Per gait, the pairs of legs (paper order LH, LF, RH, RF) and the phase of the second minus the first, deg.
+GAIT_RELATIONS = {
+    "pronk": [("LH", "LF", 0), ("LH", "RH", 0), ("LH", "RF", 0)],
+    "pace": [("LH", "LF", 0), ("RH", "RF", 0), ("LH", "RH", 180)],
+    "trot": [("LH", "RF", 0), ("LF", "RH", 0), ("LH", "LF", 180)],
+    "bound": [("LH", "RH", 0), ("LF", "RF", 0), ("LH", "LF", 180)],
+    # the lateral-sequence walk: LH, then LF, RH, RF, each a quarter cycle later; firing later = a smaller phase
+    "walk": [("LH", "LF", -90), ("LH", "RH", -180), ("LH", "RF", -270)],
+}
+GAIT_WORDS = {"pronk": "all four legs together", "pace": "the two legs of a side together, the sides opposite",
+              "trot": "the diagonal pairs together (LH with RF, LF with RH), the pairs opposite",
+              "bound": "the front pair together, the hind pair together, front and hind opposite",
+              "walk": "one leg at a time in the order LH, LF, RH, RF, each a quarter cycle after the one before"}
+
+
+def _reference_gait_phases(name):
+    legs = {"pronk": (0, 0, 0, 0), "pace": (0, 0, 180, 180), "trot": (0, 180, 180, 0),
+            "bound": (0, 180, 0, 180), "walk": (0, 270, 180, 90)}[name]
+    return [float(phase % 360) for phase in legs for _ in ("prox", "dist")]
+
+
+def _wrap(degrees: float) -> float:
+    """An angle difference wrapped to [-180, 180)."""
+    return (degrees + 180.0) % 360.0 - 180.0
+
+
+def firing_order(leg_phases) -> list[str]:
+    """The legs (paper order) in the order their sinusoids peak after t = 0: a larger phase peaks sooner."""
+    peaks = [((90.0 - p) % 360.0) for p in leg_phases]
+    return [LEGS[i] for i in np.argsort(peaks, kind="stable")]
+
+
+def _check_one_gait(report, fn, name) -> bool:
+    values, problem = _as_values(fn(name), f"gait_phases({name!r})")
+    if problem:
+        return report.fail(problem)
+    if values.shape != (len(JOINT_NAMES),):
+        return report.fail(f"gait_phases({name!r}) should give {len(JOINT_NAMES)} phases (deg), one per joint in "
+                           f"the gene order {', '.join(JOINT_NAMES)}; got shape {values.shape}.")
+    hips, knees = values[0::2], values[1::2]
+    apart = [leg for leg, h, k in zip(LEGS, hips, knees) if abs(_wrap(k - h)) > 1e-6]
+    if apart:
+        return report.fail(f"{name}: give each leg's knee the same phase as its hip (the template bends both "
+                           f"together); {', '.join(apart)} differ.")
+    phase = dict(zip(LEGS, hips))
+    for a, b, want in GAIT_RELATIONS[name]:
+        got = _wrap(phase[b] - phase[a])
+        if abs(got - _wrap(want)) > 1e-6:
+            hint = ""
+            if name == "walk":
+                hint = (f" Yours fire in the order {', '.join(firing_order(hips))}: a joint with a larger phase is "
+                        "further along its cycle, so it peaks SOONER; a leg that fires a quarter cycle later "
+                        "needs 90 deg LESS phase.")
+            return report.fail(f"{name} is {GAIT_WORDS[name]}: {b}'s phase minus {a}'s should be {_wrap(want):.0f} "
+                               f"deg (mod 360), yours is {got:.0f} deg.{hint}")
+    return report.expect(True, f"{name}: {GAIT_WORDS[name]}.", "")
+
+
+def check_gait_phases(gait_phases) -> bool:
+    """``gait_phases(name)`` gives 8 joint phases (deg) for "pronk", "pace", "trot", "bound" and "walk"."""
+
+    def make_body(fn):
+        def body(report):
+            for name in GAIT_RELATIONS:
+                if not _check_one_gait(report, fn, name):
+                    return
+        return body
+
+    return check_function("gait_phases", gait_phases, "gait_phases(name)", make_body)
+
+
+def use_gait_phases(gait_phases):
+    return yours_or_reference("gait_phases", gait_phases, _reference_gait_phases, check_gait_phases)

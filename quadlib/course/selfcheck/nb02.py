@@ -1,6 +1,16 @@
-"""Self-check for notebook 02's exercise: one change that makes the Trot walk farther in 2D.
+"""Self-checks for notebook 02's exercises: the servo law, one leg built in pymunk, the feet's slip,
+and one change that makes the Trot walk farther in 2D.
 
-The student writes ``make_farther(trot)``: it returns the Trot with exactly one
+``check_servo_velocity``: the student's ``servo_velocity(angle, velocity, target, force, inertia,
+dt, gain)``, pybullet's position control as a velocity request clamped by the force, against the
+reference law on chosen inputs; ``check_servo_matches_pymunk`` drives it step after step beside the
+walker's own servo (``quadlib.worlds.walker2d.servo_response``).
+``check_build_leg``: the student's ``build_leg(space, torso, hip, ...)``; the check looks at the
+bodies, shapes and constraints it returns, then drops the leg on a ground and drives it.
+``check_foot_slip``: the student's ``foot_slip(x, angle, down, radius)`` on made-up feet whose
+answer is known (rolling, sliding, lifted), and ``check_foot_slip_on_a_run`` on a real rollout.
+
+``make_farther``: the student writes ``make_farther(trot)``: it returns the Trot with exactly one
 gene changed (``trot.with_gene(name, value)``), within the bounds a motor and the
 paper's driver allow, so that the gait goes at least ``MARGIN`` m farther than
 the Trot in the 2D world (distance = |final x|, the paper's |x| - |y| with no y).
@@ -9,11 +19,16 @@ The check runs both gaits in ``World2D`` and answers with what went wrong.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from quadlib.bounds import PAPER_ANGLE_MAX, PAPER_FORCE_MAX, PAPER_PHASE_MAX
 from quadlib.gait import GENE_NAMES, N_GENES, Gait, GaitError, load_gait
-from quadlib.course.selfcheck import run_check
+from quadlib.course.selfcheck import check_function, run_check, yours_or_reference
+
+# library names that solve one of the notebook's exercises: the notebook's cells never mention them
+SOLVED_BY = ("servo_response", "build_walker", "leg_layout")
 
 TITLE = "make_farther"
 MARGIN = 1.0  # m farther than the Trot: well clear of a lucky wobble
@@ -108,3 +123,391 @@ def _short_message(far: float, base: float, name: str) -> str:
                 f"Trot's force, which frequencies go far? (You changed {name}.)")
     return (f"it went {far:.2f} m against the Trot's {base:.2f} m: farther, but by less than {MARGIN:g} m. "
             "The heat map has cells several metres farther: try another value.")
+
+
+def _reference_make_farther(trot):
+    return trot.with_gene("frequency", 0.18)  # a bright row of the saved force x frequency map
+
+
+def use_make_farther(make_farther):
+    """The student's ``make_farther`` once it passes its check, else the reference (frequency 0.18 rad/step)."""
+    return yours_or_reference("make_farther", make_farther, _reference_make_farther, check_farther)
+
+
+# -- the servo law -----------------------------------------------------------------------------------
+STEP = 1.0 / 240.0  # s
+GAIN = 0.1  # pybullet's default positionGain
+SERVO_SIGNATURE = "servo_velocity(angle, velocity, target, force, inertia, dt=1/240, gain=0.1)"
+# (angle rad, velocity rad/s, target rad, force N*m, inertia kg m^2): torque to spare, clamped up, clamped down,
+# on target but moving (the motor brakes), a heavier body
+SERVO_CASES = [(0.0, 0.0, 0.3, 10.0, 0.006), (0.0, 0.0, 0.3, 0.05, 0.006), (0.2, 1.0, -0.3, 0.05, 0.006),
+               (0.3, 2.0, 0.3, 10.0, 0.006), (0.1, -0.5, 0.4, 0.2, 0.05), (-0.2, 0.0, 0.1, 0.001, 0.0002)]
+
+
+def _reference_servo_velocity(angle, velocity, target, force, inertia, dt=STEP, gain=GAIN):
+    wanted = gain * (target - angle) / dt
+    limit = force * dt
+    impulse = np.clip(inertia * (wanted - velocity), -limit, limit)
+    return velocity + impulse / inertia
+
+
+def _servo_mistakes():
+    ref = _reference_servo_velocity
+    return [
+        ("the force is a torque limit: clamp the motor's impulse inertia * (wanted - velocity) to +/- force * dt "
+         "(you return the request itself, as if the motor had any torque).",
+         lambda a, v, t, f, i, dt=STEP, g=GAIN: g * (t - a) / dt),
+        ("the error is target - angle: a joint short of its target must speed up towards it.",
+         lambda a, v, t, f, i, dt=STEP, g=GAIN: ref(t, v, a, f, i, dt, g)),
+        ("the request closes gain (0.1) of the error in one step of dt: gain * (target - angle) / dt.",
+         lambda a, v, t, f, i, dt=STEP, g=GAIN: ref(a, v, t, f, i, dt, 1.0)),
+        ("a velocity is an angle per second: divide the error by dt (gain * (target - angle) / dt).",
+         lambda a, v, t, f, i, dt=STEP, g=GAIN: ref(a, v, a + (t - a) * dt, f, i, dt, g)),
+        ("a torque changes a velocity through the inertia: the change is impulse / inertia, with the impulse "
+         "clamped to +/- force * dt.",
+         lambda a, v, t, f, i, dt=STEP, g=GAIN: v + np.clip(g * (t - a) / dt - v, -f * dt, f * dt)),
+        ("the force limits the torque, not the velocity: clamp the impulse inertia * (wanted - velocity) to "
+         "+/- force * dt, then add impulse / inertia to the velocity.",
+         lambda a, v, t, f, i, dt=STEP, g=GAIN: np.clip(g * (t - a) / dt, -f, f)),
+    ]
+
+
+def _servo_body(fn):
+    def body(report):
+        for args in SERVO_CASES:
+            got = fn(*args)
+            if got is None:
+                return report.fail("servo_velocity returned None: did you forget the `return`?")
+            got, expected = float(np.asarray(got, dtype=float)), float(_reference_servo_velocity(*args))
+            if not math.isclose(got, expected, rel_tol=1e-9, abs_tol=1e-9):
+                for message, mistaken in _servo_mistakes():
+                    if math.isclose(got, float(mistaken(*args)), rel_tol=1e-9, abs_tol=1e-9):
+                        return report.fail(message)
+                a, v, t, f, i = args
+                return report.fail(f"angle {a} rad, velocity {v} rad/s, target {t} rad, force {f} N*m, inertia "
+                                   f"{i} kg m^2: expected {expected:.6g} rad/s, got {got:.6g}.")
+        got = float(np.asarray(fn(0.0, 0.0, 0.3, 10.0, 0.006, dt=1 / 1000, gain=0.2), dtype=float))
+        report.expect(math.isclose(got, float(_reference_servo_velocity(0.0, 0.0, 0.3, 10.0, 0.006, 1 / 1000, 0.2)),
+                                   rel_tol=1e-9), "it uses its dt and gain arguments.",
+                      "with dt = 1/1000 s and gain = 0.2 the answer is wrong: use the arguments dt and gain, "
+                      "not fixed numbers.")
+        report.expect(True, f"it gives the law's velocity in all {len(SERVO_CASES)} cases: torque to spare, "
+                            "clamped either way, braking on target.", "")
+    return body
+
+
+def check_servo_velocity(servo_velocity) -> bool:
+    """The student's servo law against the reference on chosen inputs; prints what to fix."""
+    return check_function("servo_velocity", servo_velocity, SERVO_SIGNATURE, _servo_body)
+
+
+def servo_run(servo_velocity, inertia: float, force: float, target: float, steps: int, dt: float = STEP):
+    """Angles (rad) of one body driven by ``servo_velocity``, in pymunk's order: move, then solve the motor.
+
+    Each step the angle first moves by velocity * dt, then the motor sets the new velocity from the
+    error at the new angle: what a pymunk step does. ``steps + 1`` angles, from 0 at rest.
+    """
+    angle, velocity, angles = 0.0, 0.0, [0.0]
+    for _ in range(int(steps)):
+        angle += velocity * dt
+        velocity = float(np.asarray(servo_velocity(angle, velocity, target, force, inertia, dt), dtype=float))
+        angles.append(angle)
+    return np.array(angles)
+
+
+def check_servo_matches_pymunk(servo_velocity) -> bool:
+    """Driven step after step, the student's law gives pymunk's servo angles (to 1e-9 rad)."""
+    from quadlib.worlds.walker2d import servo_response
+
+    def make_body(fn):
+        def body(report):
+            for force in (4.0, 0.1, 0.01):
+                mine = servo_run(fn, 0.006, force, 0.35, 120)
+                theirs, _ = servo_response(0.006, force, 0.35, 120)
+                worst = float(np.max(np.abs(mine - theirs)))
+                if not worst < 1e-9:
+                    return report.fail(f"at force {force} N*m your law's angle leaves pymunk's servo by up to "
+                                       f"{worst:.3g} rad over 120 steps: pass check_servo_velocity first.")
+            report.expect(True, "driven for 120 steps at 4, 0.1 and 0.01 N*m it gives pymunk's servo angles.", "")
+        return body
+
+    return check_function("servo_velocity beside pymunk", servo_velocity, SERVO_SIGNATURE, make_body)
+
+
+def use_servo_velocity(servo_velocity):
+    return yours_or_reference("servo_velocity", servo_velocity, _reference_servo_velocity, check_servo_velocity)
+
+
+# -- one leg in pymunk ----------------------------------------------------------------------------------
+LEG_SIGNATURE = "build_leg(space, torso, hip, thigh_length, shin_length, radius, thigh_mass, shin_mass, group)"
+LEG = dict(thigh_length=0.1, shin_length=0.1, radius=0.02, thigh_mass=0.2, shin_mass=0.2, group=1)
+LEG_KEYS = ("bodies", "shapes", "pivots", "motors")
+
+
+def _reference_build_leg(space, torso, hip, thigh_length=0.1, shin_length=0.1, radius=0.02, thigh_mass=0.2,
+                         shin_mass=0.2, group=1):
+    import pymunk
+
+    knee = (hip[0], hip[1] - thigh_length)
+    bodies, shapes = [], []
+    for mass, top, length in ((thigh_mass, hip, thigh_length), (shin_mass, knee, shin_length)):
+        body = pymunk.Body(mass, pymunk.moment_for_segment(mass, (0, 0), (0, -length), radius))
+        body.position = top
+        shape = pymunk.Segment(body, (0, 0), (0, -length), radius)
+        shape.friction = 1.0
+        shape.filter = pymunk.ShapeFilter(group=group)
+        bodies.append(body)
+        shapes.append(shape)
+    thigh, shin = bodies
+    pivots = (pymunk.PivotJoint(torso, thigh, hip), pymunk.PivotJoint(thigh, shin, knee))
+    motors = (pymunk.GearJoint(torso, thigh, 0.0, 1.0), pymunk.GearJoint(thigh, shin, 0.0, 1.0))
+    space.add(*bodies, *shapes, *pivots, *motors)
+    return {"bodies": tuple(bodies), "shapes": tuple(shapes), "pivots": pivots, "motors": motors}
+
+
+def leg_bench(gravity: float = -10.0, ground_friction: float = 0.5, group: int = 1):
+    """A space with a ground and a torso that cannot turn (infinite moment), its hip 0.4 m up.
+
+    Returns ``(space, torso, hip)``: the torso is a 0.3 x 0.1 m box of 0.3 kg centred at (0, 0.45) m, in
+    collision group ``group``; ``hip`` its bottom centre (0, 0.4) m. With its moment infinite the torso
+    cannot tip over, so one leg can carry it.
+    """
+    import pymunk
+
+    space = pymunk.Space()
+    space.gravity = (0.0, gravity)
+    ground = pymunk.Segment(space.static_body, (-50.0, -0.05), (50.0, -0.05), 0.05)
+    ground.friction = ground_friction
+    torso = pymunk.Body(0.3, math.inf)
+    torso.position = (0.0, 0.45)
+    shape = pymunk.Poly.create_box(torso, (0.3, 0.1))
+    shape.friction = 1.0
+    shape.filter = pymunk.ShapeFilter(group=group)
+    space.add(ground, torso, shape)
+    return space, torso, (0.0, 0.4)
+
+
+def drive_leg(space, leg, steps: int, hip_target=None, knee_target=None, force: float = 2.0, dt: float = STEP):
+    """Step ``space``, the leg's two motors following ``hip_target(t)`` / ``knee_target(t)`` (rad; None: hold 0).
+
+    The motors get pybullet's position-control law (``servo_error_bias``) with ``force`` N*m. Returns the
+    (steps, 2) hip and knee angles after each step (rad, pymunk's sign: child's angle minus parent's).
+    """
+    from quadlib.worlds.walker2d import servo_error_bias
+
+    hip_motor, knee_motor = leg["motors"]
+    for motor in (hip_motor, knee_motor):
+        motor.error_bias = servo_error_bias(GAIN, dt)
+        motor.max_force = force
+    angles = []
+    for t in range(int(steps)):
+        hip_motor.phase = 0.0 if hip_target is None else float(hip_target(t))
+        knee_motor.phase = 0.0 if knee_target is None else float(knee_target(t))
+        space.step(dt)
+        thigh, shin = leg["bodies"]
+        angles.append((thigh.angle - hip_motor.a.angle, shin.angle - thigh.angle))
+    return np.array(angles)
+
+
+def _leg_parts(report, leg):
+    import pymunk
+
+    if leg is None:
+        return report.fail("build_leg returned None: did you forget the `return`?")
+    if not isinstance(leg, dict) or not all(key in leg for key in LEG_KEYS):
+        return report.fail(f"build_leg should return a dict with the keys {', '.join(LEG_KEYS)}, each a pair "
+                           f"(thigh first); got {type(leg).__name__}"
+                           + (f" with keys {sorted(leg)}" if isinstance(leg, dict) else "") + ".")
+    kinds = {"bodies": pymunk.Body, "shapes": pymunk.Segment, "pivots": pymunk.PivotJoint, "motors": pymunk.GearJoint}
+    for key, kind in kinds.items():
+        parts = leg[key]
+        if len(parts) != 2 or not all(isinstance(p, kind) for p in parts):
+            return report.fail(f"leg[{key!r}] should be two pymunk.{kind.__name__} (thigh first, then shin).")
+    return report.expect(True, "it returns two bodies, two segment shapes, two pivot joints and two motors.", "")
+
+
+def _leg_structure(report, leg, space, torso, hip) -> bool:
+    thigh, shin = leg["bodies"]
+    knee = (hip[0], hip[1] - LEG["thigh_length"])
+    missing = [name for name, part in (("thigh", thigh), ("shin", shin)) if part not in space.bodies]
+    missing += [f"a {key[:-1]}" for key in ("shapes", "pivots", "motors")
+                for part in leg[key] if part not in (space.shapes if key == "shapes" else space.constraints)]
+    if missing:
+        return report.fail(f"add every part to the space (space.add(...)): {', '.join(missing)} is not in it.")
+    for name, body, mass in (("thigh", thigh, LEG["thigh_mass"]), ("shin", shin, LEG["shin_mass"])):
+        if not math.isclose(body.mass, mass) or not 0 < body.moment < math.inf:
+            return report.fail(f"the {name} should weigh {mass} kg (its thigh_mass/shin_mass argument) with a finite "
+                               f"moment > 0 (pymunk.moment_for_segment); it has mass {body.mass:.4g} kg, moment "
+                               f"{body.moment:.4g}.")
+    for name, shape, body, length in (("thigh", leg["shapes"][0], thigh, LEG["thigh_length"]),
+                                      ("shin", leg["shapes"][1], shin, LEG["shin_length"])):
+        if shape.body is not body:
+            return report.fail(f"the {name}'s shape belongs to another body: pymunk.Segment({name}, a, b, radius).")
+        if not math.isclose(abs(shape.a - shape.b), length, abs_tol=1e-9) or not math.isclose(shape.radius,
+                                                                                              LEG["radius"]):
+            return report.fail(f"the {name}'s segment should be {length} m long with radius {LEG['radius']} m; it is "
+                               f"{abs(shape.a - shape.b):.4g} m with radius {shape.radius:.4g} m.")
+        if shape.filter.group != LEG["group"]:
+            return report.fail(f"give the {name}'s shape the torso's collision group (pymunk.ShapeFilter(group=group)):"
+                               " otherwise the leg collides with the torso it hangs from.")
+    pairs = (("hip", torso, thigh, hip), ("knee", thigh, shin, knee))
+    for (name, a, b, at), pivot, motor in zip(pairs, leg["pivots"], leg["motors"]):
+        if {pivot.a, pivot.b} != {a, b} or {motor.a, motor.b} != {a, b}:
+            parent = "the torso" if name == "hip" else "the thigh"
+            child = "the thigh" if name == "hip" else "the shin"
+            return report.fail(f"the {name}'s pivot and motor should join {parent} and {child}.")
+        world = pivot.a.local_to_world(pivot.anchor_a)
+        if abs(world - at) > 1e-6:
+            return report.fail(f"the {name} pivot is at ({world.x:.3f}, {world.y:.3f}) m; it should pin the two "
+                               f"bodies at the {name}, ({at[0]:.3f}, {at[1]:.3f}) m.")
+        if motor.a is not a or not math.isclose(motor.ratio, 1.0):
+            return report.fail(f"the {name} motor: pymunk.GearJoint(parent, child, 0, 1) -- parent first, ratio 1 "
+                               "(it drives the child's angle minus the parent's to its phase).")
+    return report.expect(True, "masses, segments, collision group, pivots at hip and knee, motors parent first.", "")
+
+
+def _leg_drive(report, leg, space, torso) -> bool:
+    held = drive_leg(space, leg, 200)
+    feet = []
+    leg["shapes"][1].body.each_arbiter(feet.append)
+    if not report.expect(bool(feet) and torso.position.y > 0.15, "dropped, it lands on its foot and carries the "
+                         f"torso ({torso.position.y:.3f} m up)",
+                         f"dropped for 200 steps, the torso is at {torso.position.y:.3f} m and the foot "
+                         f"{'touches' if feet else 'does not touch'} the ground: the leg should carry it."):
+        return False
+    swing = drive_leg(space, leg, 240, hip_target=lambda t: 0.3 * math.sin(0.06 * t))
+    commanded = 0.3 * np.sin(0.06 * np.arange(240))
+    lag = 10  # steps: the 10%-per-step servo trails a 0.06 rad/step sinusoid by about this much
+    error = float(np.sqrt(np.mean((swing[lag:, 0] - commanded[:-lag]) ** 2)))
+    report.expect(error < 0.1 and np.isfinite(held).all(), "driven, its hip follows a 0.3 rad sinusoid "
+                  f"(rms {np.degrees(error):.1f} deg, allowing the servo's lag)",
+                  f"driven with a 0.3 rad hip sinusoid, the hip angle misses it by {np.degrees(error):.1f} deg rms: "
+                  "check the motors' parent and child (GearJoint(torso, thigh, ...)).")
+    return True
+
+
+def check_build_leg(build_leg) -> bool:
+    """Build the student's leg on ``leg_bench``, inspect it, then drop and drive it."""
+
+    def make_body(fn):
+        def body(report):
+            space, torso, hip = leg_bench()
+            leg = fn(space, torso, hip, **LEG)
+            if not _leg_parts(report, leg) or not _leg_structure(report, leg, space, torso, hip):
+                return
+            _leg_drive(report, leg, space, torso)
+        return body
+
+    return check_function("build_leg", build_leg, LEG_SIGNATURE, make_body)
+
+
+def use_build_leg(build_leg):
+    return yours_or_reference("build_leg", build_leg, _reference_build_leg, check_build_leg)
+
+
+# -- the feet's slip ---------------------------------------------------------------------------------------
+SLIP_SIGNATURE = "foot_slip(x, angle, down, radius)"
+RADIUS = 0.02  # m
+
+
+def _reference_foot_slip(x, angle, down, radius):
+    x, angle, down = (np.asarray(a) for a in (x, angle, down))
+    both = down[1:] & down[:-1]
+    moved = np.diff(x, axis=0) + radius * np.diff(angle, axis=0)
+    return np.where(both, np.abs(moved), 0.0).sum(axis=0)
+
+
+def _slip_cases():
+    """(what, x, angle, down) made-up feet (n, 4) whose slip is known."""
+    n = 41
+    k = np.arange(n)[:, None] * np.ones((1, 4))
+    down = np.ones((n, 4), dtype=bool)
+    lifted = down.copy()
+    lifted[10:20, 1] = False
+    lifted[::7, 2] = False
+    wobble = 0.002 * np.sin(k * 0.9) * np.array([1, 2, 3, 4])
+    return [
+        ("feet sliding 1 mm a sample, all down", 0.001 * k, np.zeros((n, 4)), down),
+        ("feet rolling without slipping (x = -radius * angle)", -RADIUS * 0.05 * k, 0.05 * k, down),
+        ("feet sliding back and forth", wobble, np.zeros((n, 4)), down),
+        ("feet that lift off now and then", 0.001 * k + wobble, 0.03 * k, lifted),
+    ]
+
+
+def _slip_mistakes():
+    def roll_ignored(x, a, d, r):
+        return _reference_foot_slip(x, np.zeros_like(a), d, r)
+
+    def net(x, a, d, r):
+        both = d[1:] & d[:-1]
+        return np.abs(np.where(both, np.diff(x, axis=0) + r * np.diff(a, axis=0), 0.0).sum(axis=0))
+
+    def any_down(x, a, d, r):
+        either = d[1:] | d[:-1]
+        return np.where(either, np.abs(np.diff(x, axis=0) + r * np.diff(a, axis=0)), 0.0).sum(axis=0)
+
+    def later_down(x, a, d, r):
+        return np.where(d[1:], np.abs(np.diff(x, axis=0) + r * np.diff(a, axis=0)), 0.0).sum(axis=0)
+
+    def roll_sign(x, a, d, r):
+        return _reference_foot_slip(x, -a, d, r)
+
+    return [
+        ("a rolling foot moves its cap's centre without slipping: add radius * (change of angle) to the change of x "
+         "(the point touching the ground moves by dx + radius * d(angle)).", roll_ignored),
+        ("rolling counter-clockwise (angle growing) moves a wheel to the LEFT: the contact point moves by dx + radius "
+         "* d(angle), a plus sign.", roll_sign),
+        ("sum the size of every slide (abs), not the net displacement: a foot sliding back and forth slips twice.",
+         net),
+        ("count a pair of samples only when the foot is down in BOTH (a foot in the air does not slip).", any_down),
+        ("count a pair of samples only when the foot is down in both, not just in the later one.", later_down),
+    ]
+
+
+def _slip_body(fn):
+    def body(report):
+        for what, x, angle, down in _slip_cases():
+            got = fn(x.copy(), angle.copy(), down.copy(), RADIUS)
+            if got is None:
+                return report.fail("foot_slip returned None: did you forget the `return`?")
+            got = np.asarray(got, dtype=float)
+            expected = _reference_foot_slip(x, angle, down, RADIUS)
+            if got.shape != (4,):
+                return report.fail(f"foot_slip should give one distance per foot, shape (4,); got shape {got.shape}"
+                                   " (sum over the samples, axis=0, not over the feet).")
+            if not np.allclose(got, expected, rtol=1e-9, atol=1e-12):
+                for message, mistaken in _slip_mistakes():
+                    if np.allclose(got, mistaken(x, angle, down, RADIUS), rtol=1e-9, atol=1e-12):
+                        return report.fail(f"{what}: {message}")
+                return report.fail(f"{what}: expected {np.round(expected, 5).tolist()} m, got "
+                                   f"{np.round(got, 5).tolist()} m.")
+        report.expect(True, "it measures sliding, not rolling, per foot, only while a foot stays down.", "")
+    return body
+
+
+def check_foot_slip(foot_slip) -> bool:
+    """The student's slip measure on made-up feet whose slip is known."""
+    return check_function("foot_slip", foot_slip, SLIP_SIGNATURE, _slip_body)
+
+
+def check_foot_slip_on_a_run(foot_slip) -> bool:
+    """The student's slip measure on a real 2D rollout (the Pacing gait), against the reference."""
+    from quadlib.worlds.world2d import World2D, foot_track
+
+    def make_body(fn):
+        def body(report):
+            run = World2D().rollout("pacing", steps=680, sample_every=2)
+            x, _, angle, radius = foot_track(run)
+            got = np.asarray(fn(x, angle, run.foot_contacts, radius), dtype=float)
+            expected = _reference_foot_slip(x, angle, run.foot_contacts, radius)
+            report.expect(got.shape == (4,) and np.allclose(got, expected, rtol=1e-9),
+                          "on two seconds of Pacing it gives the reference's slip for every foot.",
+                          f"on two seconds of Pacing: expected {np.round(expected, 4).tolist()} m, got "
+                          f"{np.round(got, 4).tolist() if got.shape == (4,) else got.shape}.")
+        return body
+
+    return check_function("foot_slip on a run", foot_slip, SLIP_SIGNATURE, make_body)
+
+
+def use_foot_slip(foot_slip):
+    return yours_or_reference("foot_slip", foot_slip, _reference_foot_slip, check_foot_slip)

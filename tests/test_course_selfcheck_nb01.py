@@ -1,0 +1,153 @@
+"""Notebook 01's new exercises: the bit-for-bit target, the unit conversions, a named gait's phases, and their fallbacks."""
+
+import math
+
+import numpy as np
+import pytest
+
+from quadlib.course.selfcheck import nb01
+
+
+def problems(capsys) -> list[str]:
+    """The teaching messages a check printed (its '  - ' lines)."""
+    return [line[4:] for line in capsys.readouterr().out.splitlines() if line.startswith("  - ")]
+
+
+def papers_arithmetic(t, max_angle, offset, phase, frequency):
+    t = np.asarray(t, dtype=float)
+    return np.sin(t * frequency + phase * math.pi / 180.0) * (max_angle * math.pi / 180.0) + offset * math.pi / 180.0
+
+
+def with_np_radians(t, max_angle, offset, phase, frequency):
+    return np.radians(offset) + np.radians(max_angle) * np.sin(frequency * t + np.radians(phase))
+
+
+def unfinished(*args):
+    ...
+
+
+# -- the joint target, bit for bit ------------------------------------------------------------------
+def test_the_papers_arithmetic_passes_the_bit_for_bit_check():
+    assert nb01.check_joint_target_exact(papers_arithmetic) is True
+
+
+def test_np_radians_is_close_but_not_bit_for_bit_and_is_told_why(capsys):
+    assert nb01.check_joint_target(with_np_radians) is True
+    capsys.readouterr()
+    assert nb01.check_joint_target_exact(with_np_radians) is False
+    (message,) = problems(capsys)
+    assert message.startswith("close, but not bit for bit") and "math.pi / 180.0" in message
+
+
+def test_a_wrong_target_is_sent_back_to_the_public_check_first(capsys):
+    assert nb01.check_joint_target_exact(lambda t, a, o, p, f: np.zeros_like(np.asarray(t, float))) is False
+    assert problems(capsys)[0].startswith("the values are not yet right")
+
+
+def test_the_target_fallback_picks_the_reference_for_an_unfinished_stub(capsys):
+    chosen = nb01.use_joint_target(unfinished)
+    assert chosen is nb01._reference_joint_target
+    assert "reference implementation" in capsys.readouterr().out
+
+
+def test_the_target_fallback_keeps_a_passing_function():
+    assert nb01.use_joint_target(papers_arithmetic) is papers_arithmetic
+
+
+# -- units -----------------------------------------------------------------------------------------
+def right_hz(frequency, time_step=1 / 240):
+    return frequency / (2 * np.pi) / time_step
+
+
+def right_rad_per_step(frequency_hz, time_step=1 / 240):
+    return 2 * np.pi * frequency_hz * time_step
+
+
+def right_steps_per_cycle(frequency):
+    return 2 * np.pi / frequency
+
+
+def test_right_conversions_pass():
+    assert nb01.check_hz(right_hz) and nb01.check_rad_per_step(right_rad_per_step)
+    assert nb01.check_steps_per_cycle(right_steps_per_cycle)
+
+
+@pytest.mark.parametrize("wrong, start", [
+    (lambda f, dt=1 / 240: f / dt, "one cycle is 2 pi rad: divide by 2 * pi"),
+    (lambda f, dt=1 / 240: f * dt / (2 * math.pi), "a time step is seconds per step: divide by it"),
+    (lambda f, dt=1 / 240: f * 240 / (2 * math.pi), "use the time_step argument"),
+])
+def test_the_usual_hz_mistakes_are_named(capsys, wrong, start):
+    assert nb01.check_hz(wrong) is False
+    assert problems(capsys)[0].startswith(start)
+
+
+def test_a_fixed_240_in_rad_per_step_is_named(capsys):
+    assert nb01.check_rad_per_step(lambda h, dt=1 / 240: 2 * math.pi * h / 240) is False
+    assert problems(capsys)[0].startswith("use the time_step argument")
+
+
+def test_steps_per_cycle_in_seconds_is_named(capsys):
+    assert nb01.check_steps_per_cycle(lambda f: 2 * math.pi / f / 240) is False
+    assert problems(capsys)[0].startswith("the answer counts steps, not seconds")
+
+
+def test_a_conversion_that_only_takes_one_number_is_told_to_use_numpy(capsys):
+    assert nb01.check_hz(lambda f, dt=1 / 240: [math.fsum([f]) / (2 * math.pi) / dt]) is False
+    assert "array" in problems(capsys)[0]
+
+
+def test_the_unit_fallbacks_pick_the_reference_for_unfinished_stubs():
+    assert nb01.use_hz(unfinished) is nb01._reference_hz
+    assert nb01.use_rad_per_step(unfinished) is nb01._reference_rad_per_step
+    assert nb01.use_steps_per_cycle(unfinished) is nb01._reference_steps_per_cycle
+
+
+def test_the_unit_fallbacks_keep_passing_functions():
+    assert nb01.use_hz(right_hz) is right_hz
+
+
+# -- a named gait's phases ---------------------------------------------------------------------------
+def test_the_reference_phases_pass(capsys):
+    assert nb01.check_gait_phases(nb01._reference_gait_phases) is True
+    assert "all 5 checks passed" in capsys.readouterr().out
+
+
+def test_any_starting_phase_passes():
+    assert nb01.check_gait_phases(lambda name: [(p + 45) % 360 for p in nb01._reference_gait_phases(name)])
+
+
+def test_the_walk_listed_in_increasing_phase_is_told_that_a_larger_phase_fires_sooner(capsys):
+    def backwards_walk(name):
+        return [0, 0, 90, 90, 180, 180, 270, 270] if name == "walk" else nb01._reference_gait_phases(name)
+
+    assert nb01.check_gait_phases(backwards_walk) is False
+    (message,) = problems(capsys)
+    assert "peaks SOONER" in message and "order LF, LH, RF, RH" in message
+
+
+def test_a_pace_given_for_the_trot_is_named(capsys):
+    def pace_for_trot(name):
+        return nb01._reference_gait_phases("pace" if name == "trot" else name)
+
+    assert nb01.check_gait_phases(pace_for_trot) is False
+    assert problems(capsys)[0].startswith("trot is the diagonal pairs together")
+
+
+def test_knees_out_of_step_with_their_hips_are_named(capsys):
+    assert nb01.check_gait_phases(lambda name: [0, 90] * 4) is False
+    assert "knee the same phase as its hip" in problems(capsys)[0]
+
+
+def test_four_leg_phases_instead_of_eight_joint_phases_are_named(capsys):
+    assert nb01.check_gait_phases(lambda name: [0, 0, 0, 0]) is False
+    assert "should give 8 phases" in problems(capsys)[0]
+
+
+def test_firing_order_puts_the_larger_phase_first():
+    assert nb01.firing_order([0, 90, 180, 270]) == ["LF", "LH", "RF", "RH"]
+
+
+def test_the_phases_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb01.use_gait_phases(unfinished) is nb01._reference_gait_phases
+

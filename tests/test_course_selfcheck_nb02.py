@@ -1,0 +1,204 @@
+"""Notebook 02's new exercises: the servo law, one leg in pymunk, the feet's slip, and the fallbacks."""
+
+import math
+
+import numpy as np
+import pymunk
+import pytest
+
+from quadlib.course.selfcheck import nb02
+
+
+def problems(capsys) -> list[str]:
+    """The teaching messages a check printed (its '  - ' lines)."""
+    return [line[4:] for line in capsys.readouterr().out.splitlines() if line.startswith("  - ")]
+
+
+def unfinished(*args, **kwargs):
+    ...
+
+
+# -- the servo law ----------------------------------------------------------------------------------
+def servo(angle, velocity, target, force, inertia, dt=1 / 240, gain=0.1):
+    wanted = gain * (target - angle) / dt
+    impulse = min(max(inertia * (wanted - velocity), -force * dt), force * dt)
+    return velocity + impulse / inertia
+
+
+def test_the_servo_law_passes_both_checks():
+    assert nb02.check_servo_velocity(servo) is True
+    assert nb02.check_servo_matches_pymunk(servo) is True
+
+
+def test_a_law_without_the_force_limit_is_named(capsys):
+    assert nb02.check_servo_velocity(lambda a, v, t, f, i, dt=1 / 240, gain=0.1: gain * (t - a) / dt) is False
+    assert problems(capsys)[0].startswith("the force is a torque limit")
+
+
+def test_a_law_that_clamps_the_velocity_change_without_the_inertia_is_named(capsys):
+    def no_inertia(a, v, t, f, i, dt=1 / 240, gain=0.1):
+        return v + np.clip(gain * (t - a) / dt - v, -f * dt, f * dt)
+
+    assert nb02.check_servo_velocity(no_inertia) is False
+    assert "through the inertia" in problems(capsys)[0]
+
+
+def test_a_law_with_the_error_reversed_is_named(capsys):
+    assert nb02.check_servo_velocity(lambda a, v, t, f, i, dt=1 / 240, gain=0.1: servo(t, v, a, f, i, dt, gain)) is False
+    assert problems(capsys)[0].startswith("the error is target - angle")
+
+
+def test_a_law_with_a_fixed_time_step_is_told_to_use_its_arguments(capsys):
+    assert nb02.check_servo_velocity(lambda a, v, t, f, i, dt=1 / 240, gain=0.1: servo(a, v, t, f, i)) is False
+    assert "use the arguments dt and gain" in problems(capsys)[0]
+
+
+def test_the_servo_run_follows_pymunks_servo_to_rounding():
+    from quadlib.worlds.walker2d import servo_response
+
+    engine, _ = servo_response(0.006, 0.05, 0.3, 80)
+    assert np.max(np.abs(nb02.servo_run(servo, 0.006, 0.05, 0.3, 80) - engine)) < 1e-12
+
+
+def test_the_servo_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb02.use_servo_velocity(unfinished) is nb02._reference_servo_velocity
+
+
+# -- one leg in pymunk -------------------------------------------------------------------------------
+def test_the_reference_leg_passes(capsys):
+    assert nb02.check_build_leg(nb02._reference_build_leg) is True
+    assert "all 4 checks passed" in capsys.readouterr().out
+
+
+def leg_with(change):
+    """The reference leg with one thing broken by ``change(space, torso, hip, leg)``."""
+    def build(space, torso, hip, **sizes):
+        leg = nb02._reference_build_leg(space, torso, hip, **sizes)
+        change(space, torso, hip, leg)
+        return leg
+    return build
+
+
+def test_a_leg_without_the_torsos_collision_group_is_named(capsys):
+    def own_group(space, torso, hip, leg):
+        for shape in leg["shapes"]:
+            shape.filter = pymunk.ShapeFilter(group=7)
+
+    assert nb02.check_build_leg(leg_with(own_group)) is False
+    assert "collision group" in problems(capsys)[0]
+
+
+def test_a_knee_pivot_in_the_wrong_place_is_named(capsys):
+    def knee_at_the_hip(space, torso, hip, leg):
+        thigh, shin = leg["bodies"]
+        space.remove(leg["pivots"][1])
+        leg["pivots"] = (leg["pivots"][0], pymunk.PivotJoint(thigh, shin, hip))
+        space.add(leg["pivots"][1])
+
+    assert nb02.check_build_leg(leg_with(knee_at_the_hip)) is False
+    assert problems(capsys)[0].startswith("the knee pivot is at")
+
+
+def test_parts_not_added_to_the_space_are_named(capsys):
+    def forget_motors(space, torso, hip, leg):
+        space.remove(*leg["motors"])
+
+    assert nb02.check_build_leg(leg_with(forget_motors)) is False
+    assert problems(capsys)[0].startswith("add every part to the space")
+
+
+def test_a_motor_with_child_and_parent_swapped_is_named(capsys):
+    def swapped(space, torso, hip, leg):
+        space.remove(leg["motors"][0])
+        thigh = leg["bodies"][0]
+        leg["motors"] = (pymunk.GearJoint(thigh, torso, 0.0, 1.0), leg["motors"][1])
+        space.add(leg["motors"][0])
+
+    assert nb02.check_build_leg(leg_with(swapped)) is False
+    assert "parent first" in problems(capsys)[0]
+
+
+def test_a_result_that_is_not_the_dict_of_parts_is_named(capsys):
+    assert nb02.check_build_leg(lambda space, torso, hip, **sizes: [1, 2]) is False
+    assert problems(capsys)[0].startswith("build_leg should return a dict")
+
+
+def test_the_leg_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb02.use_build_leg(unfinished) is nb02._reference_build_leg
+
+
+def test_a_dropped_reference_leg_carries_the_torso():
+    space, torso, hip = nb02.leg_bench()
+    leg = nb02._reference_build_leg(space, torso, hip)
+    nb02.drive_leg(space, leg, 200)
+    assert 0.2 < torso.position.y < 0.3
+
+
+# -- the feet's slip ---------------------------------------------------------------------------------
+def test_the_reference_slip_passes_both_checks():
+    assert nb02.check_foot_slip(nb02._reference_foot_slip) is True
+    assert nb02.check_foot_slip_on_a_run(nb02._reference_foot_slip) is True
+
+
+def test_a_rolling_foot_does_not_slip():
+    n = 20
+    angle = np.linspace(0, 1, n)[:, None] * np.ones((1, 4))
+    slid = nb02._reference_foot_slip(-0.02 * angle, angle, np.ones((n, 4), bool), 0.02)
+    assert np.allclose(slid, 0.0)
+
+
+@pytest.mark.parametrize("index", range(len(nb02._slip_mistakes())))
+def test_each_modelled_slip_mistake_gets_its_message(capsys, index):
+    message, mistaken = nb02._slip_mistakes()[index]
+    assert nb02.check_foot_slip(mistaken) is False
+    assert problems(capsys)[0].endswith(message)
+
+
+def test_a_slip_summed_over_the_feet_is_told_the_shape(capsys):
+    assert nb02.check_foot_slip(lambda x, a, d, r: nb02._reference_foot_slip(x, a, d, r).sum()) is False
+    assert "shape (4,)" in problems(capsys)[0]
+
+
+def test_the_slip_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb02.use_foot_slip(unfinished) is nb02._reference_foot_slip
+
+
+# -- one change, farther ---------------------------------------------------------------------------
+def test_the_farther_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb02.use_make_farther(unfinished) is nb02._reference_make_farther
+
+
+# -- the library pieces behind 02's experiments ----------------------------------------------------------
+def test_servo_response_with_torque_to_spare_closes_a_tenth_of_the_error_per_step_a_step_late():
+    from quadlib.worlds.walker2d import servo_response
+
+    angles, _ = servo_response(0.006, 100.0, 1.0, 30)
+    expected = np.concatenate([[0.0], 1 - 0.9 ** np.arange(30)])  # pymunk moves the body before the motor acts
+    assert np.allclose(angles, expected, atol=1e-12)
+
+
+def test_servo_response_refuses_a_body_without_inertia():
+    from quadlib.errors import PhysicsError
+    from quadlib.worlds.walker2d import servo_response
+
+    with pytest.raises(PhysicsError, match="inertia > 0"):
+        servo_response(0.0, 1.0, 0.3, 10)
+
+
+def test_foot_track_puts_the_settled_feet_on_the_ground():
+    from quadlib.worlds.world2d import World2D, foot_track
+
+    run = World2D().rollout("boogie", steps=210, sample_every=10)
+    x, y, angle, radius = foot_track(run)
+    assert x.shape == y.shape == angle.shape == (len(run.step_index), 4)
+    assert np.all(np.abs(y[0] - radius) < 0.01)  # each lowest point within a centimetre of the ground's top
+
+
+def test_foot_track_refuses_a_rollout_without_segment_poses():
+    from quadlib.errors import PhysicsError
+    from quadlib.worlds.world2d import World2D, foot_track
+
+    run = World2D().rollout("boogie", steps=210, sample_every=10)
+    run.extras.pop("segment_poses")
+    with pytest.raises(PhysicsError, match="2D rollout"):
+        foot_track(run)

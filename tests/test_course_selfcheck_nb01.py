@@ -68,8 +68,8 @@ def right_steps_per_cycle(frequency):
 
 
 def test_right_conversions_pass():
-    assert nb01.check_hz(right_hz) and nb01.check_rad_per_step(right_rad_per_step)
-    assert nb01.check_steps_per_cycle(right_steps_per_cycle)
+    assert nb01.check_hertz(right_hz) and nb01.check_per_step(right_rad_per_step)
+    assert nb01.check_cycle_length(right_steps_per_cycle)
 
 
 @pytest.mark.parametrize("wrong, start", [
@@ -78,33 +78,33 @@ def test_right_conversions_pass():
     (lambda f, dt=1 / 240: f * 240 / (2 * math.pi), "use the time_step argument"),
 ])
 def test_the_usual_hz_mistakes_are_named(capsys, wrong, start):
-    assert nb01.check_hz(wrong) is False
+    assert nb01.check_hertz(wrong) is False
     assert problems(capsys)[0].startswith(start)
 
 
 def test_a_fixed_240_in_rad_per_step_is_named(capsys):
-    assert nb01.check_rad_per_step(lambda h, dt=1 / 240: 2 * math.pi * h / 240) is False
+    assert nb01.check_per_step(lambda h, dt=1 / 240: 2 * math.pi * h / 240) is False
     assert problems(capsys)[0].startswith("use the time_step argument")
 
 
-def test_steps_per_cycle_in_seconds_is_named(capsys):
-    assert nb01.check_steps_per_cycle(lambda f: 2 * math.pi / f / 240) is False
+def test_a_cycle_length_in_seconds_is_named(capsys):
+    assert nb01.check_cycle_length(lambda f: 2 * math.pi / f / 240) is False
     assert problems(capsys)[0].startswith("the answer counts steps, not seconds")
 
 
 def test_a_conversion_that_only_takes_one_number_is_told_to_use_numpy(capsys):
-    assert nb01.check_hz(lambda f, dt=1 / 240: [math.fsum([f]) / (2 * math.pi) / dt]) is False
+    assert nb01.check_hertz(lambda f, dt=1 / 240: [math.fsum([f]) / (2 * math.pi) / dt]) is False
     assert "array" in problems(capsys)[0]
 
 
 def test_the_unit_fallbacks_pick_the_reference_for_unfinished_stubs():
-    assert nb01.use_hz(unfinished) is nb01._reference_hz
-    assert nb01.use_rad_per_step(unfinished) is nb01._reference_rad_per_step
-    assert nb01.use_steps_per_cycle(unfinished) is nb01._reference_steps_per_cycle
+    assert nb01.use_hertz(unfinished) is nb01._reference_hz
+    assert nb01.use_per_step(unfinished) is nb01._reference_rad_per_step
+    assert nb01.use_cycle_length(unfinished) is nb01._reference_steps_per_cycle
 
 
 def test_the_unit_fallbacks_keep_passing_functions():
-    assert nb01.use_hz(right_hz) is right_hz
+    assert nb01.use_hertz(right_hz) is right_hz
 
 
 # -- a named gait's phases ---------------------------------------------------------------------------

@@ -1,6 +1,5 @@
 """Notebook 02's new exercises: the servo law, one leg in pymunk, the feet's slip, and the fallbacks."""
 
-import math
 
 import numpy as np
 import pymunk

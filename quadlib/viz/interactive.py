@@ -61,7 +61,7 @@ def walk_picture(rollout, ax, count: int = 7):
     x = float(rollout.final_position[0] - rollout.base_position[0, 0])
     seconds = (rollout.step_index[-1] - rollout.settle_steps) * rollout.dt
     fell = ", ended upside down" if rollout.fell else ""
-    ax.set_title(f"{rollout.gait.name or 'gait'}: {x:+.2f} m in {seconds:g} s{fell}")
+    ax.set_title(f"{rollout.gait.name or 'gait'}: {x:+.2f} m in {seconds:.3g} s{fell}")
     return x
 
 

@@ -8,7 +8,7 @@ when it differs, names the usual mistake (degrees left unconverted, a scalar-onl
 ``math.sin``, ...) by trying each mistake and seeing which one the answer matches.
 ``check_joint_target_exact`` then asks for the paper's arithmetic, bit for bit.
 
-Exercise 2 (``check_hz``, ``check_rad_per_step``, ``check_steps_per_cycle``): the
+Exercise 2 (``check_hertz``, ``check_per_step``, ``check_cycle_length``): the
 conversions between rad/step, Hz at a world's time step, and steps per cycle.
 
 Exercise 3 (``check_gait_phases``): the 8 joint phases of a named gait (pronk, pace,
@@ -28,7 +28,7 @@ from quadlib.gait import JOINT_NAMES, LEGS, PAPER_GAITS, load_gait
 from quadlib.course.selfcheck import check_function, yours_or_reference
 
 # library names that solve one of the notebook's exercises: the notebook's cells never mention them
-SOLVED_BY = ("targets", "hz", "rad_per_step", "period_steps")
+SOLVED_BY = ("hz", "rad_per_step", "period_steps")
 
 TITLE = "joint_target"
 T = np.arange(0.0, 210.0, 7.0)  # steps since control started: 30 times over a few cycles of each gait
@@ -211,8 +211,8 @@ def _reference_hz(frequency, time_step=STEP):
     return np.asarray(frequency, dtype=float) / (2 * math.pi) / time_step
 
 
-def _reference_rad_per_step(frequency_hz, time_step=STEP):
-    return 2 * math.pi * np.asarray(frequency_hz, dtype=float) * time_step
+def _reference_rad_per_step(frequency_in_hertz, time_step=STEP):
+    return 2 * math.pi * np.asarray(frequency_in_hertz, dtype=float) * time_step
 
 
 def _reference_steps_per_cycle(frequency):
@@ -238,7 +238,7 @@ def _check_conversion(report, fn, reference, inputs, mistakes, what, cases="at 1
     return report.expect(True, f"{what} is right, for one value and an array, {cases}.", "")
 
 
-def check_hz(fn) -> bool:
+def check_hertz(fn) -> bool:
     """``fn(frequency, time_step=1/240)``: rad/step -> Hz (cycles per second) at that time step."""
     inputs = [(0.12,), (FREQUENCIES,), (0.12, OTHER_STEP), (FREQUENCIES, OTHER_STEP)]
     mistakes = [
@@ -248,13 +248,13 @@ def check_hz(fn) -> bool:
         ("use the time_step argument, not a fixed 240 steps per second: another world may step at 1/1000 s.",
          lambda f, dt=STEP: f * 240 / (2 * math.pi)),
     ]
-    return check_function("hz_from_rad_per_step", fn, "hz_from_rad_per_step(frequency, time_step=1/240)",
+    return check_function("hertz_of", fn, "hertz_of(frequency, time_step=1/240)",
                           lambda fn: lambda report: _check_conversion(
-                              report, fn, _reference_hz, inputs, mistakes, "hz_from_rad_per_step"))
+                              report, fn, _reference_hz, inputs, mistakes, "hertz_of"))
 
 
-def check_rad_per_step(fn) -> bool:
-    """``fn(frequency_hz, time_step=1/240)``: Hz -> rad/step at that time step."""
+def check_per_step(fn) -> bool:
+    """``fn(frequency_in_hertz, time_step=1/240)``: Hz -> rad/step at that time step."""
     hz = _reference_hz(FREQUENCIES)
     inputs = [(2.0,), (hz,), (2.0, OTHER_STEP), (hz, OTHER_STEP)]
     mistakes = [
@@ -264,12 +264,12 @@ def check_rad_per_step(fn) -> bool:
         ("use the time_step argument, not a fixed 240 steps per second: another world may step at 1/1000 s.",
          lambda h, dt=STEP: 2 * math.pi * h / 240),
     ]
-    return check_function("rad_per_step_from_hz", fn, "rad_per_step_from_hz(frequency_hz, time_step=1/240)",
+    return check_function("per_step_of", fn, "per_step_of(frequency_in_hertz, time_step=1/240)",
                           lambda fn: lambda report: _check_conversion(
-                              report, fn, _reference_rad_per_step, inputs, mistakes, "rad_per_step_from_hz"))
+                              report, fn, _reference_rad_per_step, inputs, mistakes, "per_step_of"))
 
 
-def check_steps_per_cycle(fn) -> bool:
+def check_cycle_length(fn) -> bool:
     """``fn(frequency)``: rad/step -> simulation steps in one cycle."""
     inputs = [(0.12,), (FREQUENCIES,)]
     mistakes = [
@@ -277,22 +277,22 @@ def check_steps_per_cycle(fn) -> bool:
         ("one cycle is 2 pi rad, not 1 rad: 2 * pi / frequency.", lambda f: 1 / f),
         ("the answer counts steps, not seconds: do not divide by 240.", lambda f: 2 * math.pi / f / 240),
     ]
-    return check_function("steps_per_cycle", fn, "steps_per_cycle(frequency)",
+    return check_function("cycle_length", fn, "cycle_length(frequency)",
                           lambda fn: lambda report: _check_conversion(
-                              report, fn, _reference_steps_per_cycle, inputs, mistakes, "steps_per_cycle",
+                              report, fn, _reference_steps_per_cycle, inputs, mistakes, "cycle_length",
                               "from the Boogie's 0.04 to the driver's bound of 1 rad/step"))
 
 
-def use_hz(fn):
-    return yours_or_reference("hz_from_rad_per_step", fn, _reference_hz, check_hz)
+def use_hertz(fn):
+    return yours_or_reference("hertz_of", fn, _reference_hz, check_hertz)
 
 
-def use_rad_per_step(fn):
-    return yours_or_reference("rad_per_step_from_hz", fn, _reference_rad_per_step, check_rad_per_step)
+def use_per_step(fn):
+    return yours_or_reference("per_step_of", fn, _reference_rad_per_step, check_per_step)
 
 
-def use_steps_per_cycle(fn):
-    return yours_or_reference("steps_per_cycle", fn, _reference_steps_per_cycle, check_steps_per_cycle)
+def use_cycle_length(fn):
+    return yours_or_reference("cycle_length", fn, _reference_steps_per_cycle, check_cycle_length)
 
 
 # -- exercise 3: a named gait's phases ---------------------------------------------------------------

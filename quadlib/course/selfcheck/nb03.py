@@ -1,4 +1,18 @@
-"""Self-check for notebook 03's exercise: the paper's two-cut crossover.
+"""Self-checks for notebook 03's exercises: the paper's GA, one part at a time.
+
+The four exercises, each with its check, its ``use_...`` fallback (the cells below an exercise
+go on with the student's function once it passes, else with the reference) and its reference:
+
+- ``check_roulette``: ``roulette_pair(rng, fitness) -> (i, j)``, fitness-proportional selection
+  with the paper's weights (fitness minus the generation's minimum), checked statistically
+  (section "roulette" below).
+- ``check_crossover``: the two-cut crossover, bit for bit (below).
+- ``check_mutation``: the paper's point mutation, bit for bit plus its statistics (section "mutation").
+- ``check_next_generation``: elites, children, immigrants in the library's draw order
+  (section "generation").
+
+``SOLVED_BY`` names the library functions that solve one of these exercises: the notebook's cells
+never mention them; it runs the library's GA only through ``library_ga_curve``.
 
 ``check_crossover(fn)``: ``fn(rng, p1, p2)`` takes a ``numpy.random.Generator`` and
 two parent genomes (numpy arrays of 26 floats) and returns the two children of
@@ -22,8 +36,11 @@ from __future__ import annotations
 import numpy as np
 
 from quadlib.bounds import GeneBounds
-from quadlib.evolution.operators import two_cut_crossover
-from quadlib.course.selfcheck import check_function
+from quadlib.evolution.operators import point_mutation, select_parents, two_cut_crossover
+from quadlib.course.selfcheck import check_function, yours_or_reference
+
+SOLVED_BY = ("select_parents", "selection_weights", "selection_probabilities", "two_cut_crossover",
+             "point_mutation", "GeneticAlgorithm", "evolve")
 
 TITLE = "two_cut_crossover"
 N = 26
@@ -215,3 +232,405 @@ def _body(fn):
 def check_crossover(crossover) -> bool:
     """Check the student's ``crossover(rng, p1, p2) -> (child1, child2)``; prints what passes or what to fix."""
     return check_function(TITLE, crossover, "crossover(rng, p1, p2)", _body)
+
+
+def use_crossover(crossover):
+    """The crossover the cells below the exercise use: the student's once it passes, else quadlib's."""
+    return yours_or_reference("crossover", crossover, two_cut_crossover, check_crossover)
+
+
+# == roulette ==========================================================================================
+# roulette_pair(rng, fitness) -> (i, j): two distinct indices, each drawn with weight fitness - min
+# (the paper's driver, docs/reference-model.md "Genetic algorithm (the driver)"); the second from the
+# others, its weights renormalised; uniform over the individuals left when their weights are all 0.
+ROULETTE = "roulette_pair"
+ROULETTE_DRAWS = 4000  # pairs per statistical test; a share's standard error is at most 0.008
+ROULETTE_TOLERANCE = 0.035  # about 4.5 standard errors: a right answer passes, a wrong rule does not
+ROULETTE_FITNESS = np.array([5.0, 2.0, 1.0, 3.0, 4.0, 2.5])  # one minimum (#2), shares all different
+
+
+def reference_roulette_pair(rng: np.random.Generator, fitness) -> tuple[int, int]:
+    """quadlib's selection for one pair: the same draws as one row of ``select_parents``."""
+    i, j = select_parents(rng, fitness, 1)[0]
+    return int(i), int(j)
+
+
+def pair_shares(fitness) -> tuple[np.ndarray, np.ndarray]:
+    """Exact chance that each individual is the first, and the second, of a pair (fitness - min weights)."""
+    weights = np.asarray(fitness, dtype=float) - np.min(fitness)
+    first = weights / weights.sum()
+    second = np.array([sum(first[k] * weights[i] / (weights.sum() - weights[k])
+                           for k in range(weights.size) if k != i) for i in range(weights.size)])
+    return first, second
+
+
+def _pairs(fn, fitness, n: int, seed: int):
+    """``n`` pairs from the student's function, or a message saying why they are not pairs of indices."""
+    rng = np.random.default_rng(seed)
+    pairs = []
+    for _ in range(n):
+        result = fn(rng, np.array(fitness, dtype=float))
+        if result is None:
+            return None, "your function returned None: did you forget the `return`?"
+        try:
+            i, j = (int(v) for v in result)
+        except (TypeError, ValueError):
+            return None, f"return the two parents' indices as a pair (i, j); you returned {result!r}."
+        if not (0 <= i < len(fitness) and 0 <= j < len(fitness)):
+            return None, f"the indices must be 0 .. {len(fitness) - 1} (positions in fitness); you returned {(i, j)}."
+        pairs.append((i, j))
+    return np.array(pairs), None
+
+
+def _roulette_body(fn):
+    def body(report):
+        fitness = ROULETTE_FITNESS
+        pairs, problem = _pairs(fn, fitness, ROULETTE_DRAWS, seed=0)
+        if problem:
+            return report.fail(problem)
+        same = int(np.sum(pairs[:, 0] == pairs[:, 1]))
+        if not report.expect(same == 0, "the two parents of a pair are always different individuals.",
+                             f"{same} of {ROULETTE_DRAWS} pairs have the same individual twice: a pair needs two "
+                             "distinct parents. After drawing the first, set its weight to 0 and draw the second "
+                             "from the others."):
+            return
+        worst = int(np.argmin(fitness))
+        picked = int(np.sum(pairs == worst))
+        if not report.expect(picked == 0, f"the worst individual (#{worst}) is never picked: its weight "
+                                          "fitness - min is 0.",
+                             f"the worst individual (#{worst}, fitness {fitness[worst]}) was picked {picked} times "
+                             f"in {ROULETTE_DRAWS} pairs. The paper's weight is fitness minus the generation's "
+                             "minimum, so the worst has weight 0 and never breeds."):
+            return
+        first, second = pair_shares(fitness)
+        got_first = np.bincount(pairs[:, 0], minlength=fitness.size) / ROULETTE_DRAWS
+        got_second = np.bincount(pairs[:, 1], minlength=fitness.size) / ROULETTE_DRAWS
+        off = np.abs(got_first - first)
+        k = int(np.argmax(off))
+        if not report.expect(off[k] <= ROULETTE_TOLERANCE,
+                             f"the first parent's shares over {ROULETTE_DRAWS} pairs match (fitness - min) / sum "
+                             f"within {ROULETTE_TOLERANCE}.",
+                             f"individual #{k} (fitness {fitness[k]}) came first in {got_first[k]:.1%} of the pairs; "
+                             f"with weights fitness - min it should be {first[k]:.1%}. Weights "
+                             f"{(fitness - fitness.min()).tolist()}, probabilities weight / sum of weights."):
+            return
+        off = np.abs(got_second - second)
+        k = int(np.argmax(off))
+        if not report.expect(off[k] <= ROULETTE_TOLERANCE,
+                             "the second parent's shares match: drawn from the others, with their weights.",
+                             f"individual #{k} came second in {got_second[k]:.1%} of the pairs; expected "
+                             f"{second[k]:.1%}. Draw the second parent with the same weights, the first parent's "
+                             "set to 0 (and the rest divided by their new sum)."):
+            return
+        _roulette_edges(fn, report)
+    return body
+
+
+def _roulette_edges(fn, report):
+    """All fitnesses equal, and only one above the minimum: the weights left sum to 0, draw uniformly."""
+    equal = np.full(4, 1.5)
+    pairs, problem = _pairs(fn, equal, 1200, seed=1)
+    if problem:
+        return report.fail("when every fitness is equal: " + problem)
+    share = np.bincount(pairs.ravel(), minlength=4) / pairs.size
+    distinct = bool(np.all(pairs[:, 0] != pairs[:, 1]))
+    if not report.expect(distinct and np.all(np.abs(share - 0.25) <= ROULETTE_TOLERANCE),
+                         "when all fitnesses are equal (every weight 0) it draws two distinct parents uniformly.",
+                         "when all fitnesses are equal every weight is 0 and weight / sum is 0 / 0: then draw "
+                         f"uniformly among the individuals left (shares {np.round(share, 3).tolist()}, "
+                         f"distinct: {distinct})."):
+        return
+    lone = np.array([0.0, 0.0, 5.0, 0.0])
+    pairs, problem = _pairs(fn, lone, 600, seed=2)
+    if problem:
+        return report.fail("when only one fitness is above the minimum: " + problem)
+    second = np.bincount(pairs[:, 1], minlength=4) / len(pairs)
+    report.expect(np.all(pairs[:, 0] == 2) and second[2] == 0 and np.all(np.abs(second[[0, 1, 3]] - 1 / 3) <= 0.07),
+                  "when only one individual is above the minimum it comes first, and the second is drawn "
+                  "uniformly from the others (their weights are all 0).",
+                  f"with fitness {lone.tolist()} the first parent must be #2 (the only weight above 0) and the "
+                  "second drawn uniformly from #0, #1, #3, whose weights are all 0; your second parents' shares: "
+                  f"{np.round(second, 3).tolist()}.")
+
+
+def check_roulette(roulette_pair) -> bool:
+    """Check the student's ``roulette_pair(rng, fitness) -> (i, j)``; prints what passes or what to fix."""
+    return check_function(ROULETTE, roulette_pair, "roulette_pair(rng, fitness)", _roulette_body)
+
+
+def use_roulette(roulette_pair):
+    """The selection the cells below use: the student's once it passes, else ``reference_roulette_pair``."""
+    return yours_or_reference(ROULETTE, roulette_pair, reference_roulette_pair, check_roulette)
+
+
+# == mutation ==========================================================================================
+# mutate(rng, genome, bounds, rate) -> genome: the paper's point mutation (docs/reference-model.md): draw
+# rng.random(); below rate, one gene chosen uniformly among all 26 (rng.integers(len)) gets
+# low + rng.random() * width. Fixed order of draws, so the check compares child by child with quadlib's.
+MUTATION = "mutate"
+MUTATION_CHILDREN = 3000  # a share's standard error is at most 0.009
+
+
+def _mutation_mistakes():
+    def free_genes_only(rng, genome, bounds, rate):
+        genome = np.array(genome, dtype=float)
+        if rng.random() < rate:
+            free = np.flatnonzero(~bounds.fixed)
+            i = int(free[rng.integers(free.size)])
+            genome[i] = bounds.low[i] + rng.random() * bounds.width[i]
+        return genome
+
+    def value_before_gene(rng, genome, bounds, rate):
+        genome = np.array(genome, dtype=float)
+        if rng.random() < rate:
+            u = rng.random()
+            i = int(rng.integers(genome.size))
+            genome[i] = bounds.low[i] + u * bounds.width[i]
+        return genome
+
+    def always_draws_three(rng, genome, bounds, rate):
+        genome = np.array(genome, dtype=float)
+        mutate, i, u = rng.random() < rate, int(rng.integers(genome.size)), rng.random()
+        if mutate:
+            genome[i] = bounds.low[i] + u * bounds.width[i]
+        return genome
+
+    return [
+        ("you choose the gene among the free genes only: the paper chooses it among all 26 "
+         "(i = rng.integers(len(genome))); a hit on the fixed frequency re-sets it to its value and changes "
+         "nothing.", free_genes_only),
+        ("you draw the new value before the gene: draw the gene first, i = rng.integers(len(genome)), "
+         "then its value, low + rng.random() * width.", value_before_gene),
+        ("you draw the gene and its value for every child: draw them only when the child mutates "
+         "(after rng.random() < rate), so a child that does not mutate costs one draw.", always_draws_three),
+    ]
+
+
+def _mutants(fn, genome, bounds, rate, n: int, seed: int = 0):
+    """``n`` children of ``genome`` from the student's function, one generator for all, or a message."""
+    rng, out = np.random.default_rng(seed), []
+    for _ in range(n):
+        before = genome.copy()
+        result = fn(rng, before, bounds, rate)
+        if result is None:
+            return None, "your function returned None: did you forget the `return`?"
+        child = np.asarray(result, dtype=float)
+        if child.shape != genome.shape:
+            return None, f"return the mutated genome (shape {genome.shape}); you returned shape {child.shape}."
+        if not np.array_equal(before, genome):
+            return None, ("your function changes the genome it was given (in place): copy it first "
+                          "(np.array(genome, dtype=float)) and change the copy.")
+        out.append(child)
+    return np.array(out), None
+
+
+def _reference_mutants(mutate, genome, bounds, rate, n: int, seed: int = 0) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return np.array([mutate(rng, genome, bounds, rate) for _ in range(n)])
+
+
+def _mutation_statistics(report, kids, genome, bounds, rate) -> bool:
+    changed = kids != genome
+    many = int(np.max(changed.sum(axis=1)))
+    if not report.expect(many <= 1, "a child gets at most one changed gene.",
+                         f"a child came out with {many} changed genes: the paper's point mutation re-draws ONE gene "
+                         "(chosen at random) of a mutating child, not each gene with probability rate."):
+        return False
+    outside = np.flatnonzero(np.any((kids < bounds.low) | (kids > bounds.high), axis=0))
+    if outside.size:
+        g = int(outside[0])
+        return report.fail(f"gene {g} ({bounds.describe(g)}) came out of its bound [{bounds.low[g]:g}, "
+                           f"{bounds.high[g]:g}]: draw the new value as low + rng.random() * (high - low), uniform "
+                           "in the gene's own range.")
+    report.expect(True, "every mutated gene stays inside its bound.", "")
+    share = float(np.mean(changed.any(axis=1)))
+    expected = rate * (1 - np.mean(bounds.fixed))  # a hit on a fixed gene changes nothing
+    return report.expect(abs(share - expected) <= 0.04,
+                         f"at rate {rate} about {expected:.0%} of children change ({share:.1%} of {len(kids)}).",
+                         f"at rate {rate} {share:.0%} of your {len(kids)} children changed; expected about "
+                         f"{expected:.0%} (a child mutates when rng.random() < rate, once per child; 1 in 26 hits "
+                         "the fixed frequency and changes nothing).")
+
+
+def _mutation_body(fn):
+    def body(report):
+        bounds = GeneBounds.paper(frequency=0.12)
+        genome = bounds.sample(np.random.default_rng(11))
+        for rate in (1.0, 0.3):
+            kids, problem = _mutants(fn, genome, bounds, rate, MUTATION_CHILDREN)
+            if problem:
+                return report.fail(problem)
+            if not _mutation_statistics(report, kids, genome, bounds, rate):
+                return
+        kids, _ = _mutants(fn, genome, bounds, 0.0, 20)
+        if not report.expect(np.array_equal(kids, np.tile(genome, (20, 1))), "at rate 0 nothing changes.",
+                             "at rate 0 a child changed: mutate only when rng.random() < rate."):
+            return
+        for rate in (1.0, 0.3):
+            ref = _reference_mutants(point_mutation, genome, bounds, rate, MUTATION_CHILDREN)
+            kids, _ = _mutants(fn, genome, bounds, rate, MUTATION_CHILDREN)
+            if np.array_equal(kids, ref):
+                continue
+            for message, mistaken in _mutation_mistakes():
+                if np.array_equal(kids, _reference_mutants(mistaken, genome, bounds, rate, MUTATION_CHILDREN)):
+                    return report.fail(message)
+            k = int(np.flatnonzero(np.any(kids != ref, axis=1))[0])
+            g = int(np.flatnonzero(kids[k] != ref[k])[0])
+            return report.fail(f"with rng = np.random.default_rng(0) and rate {rate}, your child {k} (counting from 0, "
+                               f"one generator for all) differs from the reference's at gene {g} "
+                               f"({bounds.describe(g)}): yours {kids[k, g]!r}, the reference's {ref[k, g]!r}. The "
+                               "reference draws u = rng.random(); if u < rate: i = rng.integers(len(genome)), then "
+                               "genome[i] = low[i] + rng.random() * width[i].")
+        report.expect(True, f"with the same seed it gives quadlib's children, bit for bit ({MUTATION_CHILDREN} "
+                            "children at rates 1 and 0.3): the paper's draws, in the paper's order.", "")
+    return body
+
+
+def check_mutation(mutate) -> bool:
+    """Check the student's ``mutate(rng, genome, bounds, rate) -> genome``; prints what passes or what to fix."""
+    return check_function(MUTATION, mutate, "mutate(rng, genome, bounds, rate)", _mutation_body)
+
+
+def use_mutation(mutate):
+    """The mutation the cells below use: the student's once it passes, else quadlib's."""
+    return yours_or_reference(MUTATION, mutate, point_mutation, check_mutation)
+
+
+# == generation ========================================================================================
+# next_generation(rng, population, fitness, config, select_pair, crossover, mutate) -> new population:
+# population sorted best first; the elites first, then the children, then the immigrants, drawing in the
+# library's order: all pairs first, then per pair the crossover and each child's mutation, then the
+# immigrants (config.bounds.sample). The check passes the reference operators, so only the loop is judged.
+GENERATION = "next_generation"
+ROLE_SEEDS = range(6)
+
+
+def reference_next_generation(rng, population, fitness, config, select_pair, crossover, mutate) -> np.ndarray:
+    """One generation of the paper's GA from a population sorted best first (quadlib's draw order)."""
+    pairs = [select_pair(rng, fitness) for _ in range((config.n_children + 1) // 2)]
+    children = []
+    for i, j in pairs:
+        for child in crossover(rng, population[i], population[j]):
+            if len(children) < config.n_children:
+                children.append(mutate(rng, child, config.bounds, config.mutation_rate))
+    immigrants = config.bounds.sample(rng, config.n_immigrants)
+    return np.concatenate([population[:config.n_elites], np.reshape(children, (-1, population.shape[1])),
+                           immigrants])
+
+
+def _generation_mistakes():
+    def interleaved(rng, population, fitness, config, select_pair, crossover, mutate):
+        children = []
+        for _ in range(config.n_children // 2):
+            i, j = select_pair(rng, fitness)
+            children += [mutate(rng, c, config.bounds, config.mutation_rate)
+                         for c in crossover(rng, population[i], population[j])]
+        return np.concatenate([population[:config.n_elites], children, config.bounds.sample(rng, config.n_immigrants)])
+
+    def immigrants_first(rng, population, fitness, config, select_pair, crossover, mutate):
+        immigrants = config.bounds.sample(rng, config.n_immigrants)
+        rest = reference_next_generation(rng, population, fitness, config.replace(pairs=config.pairs), select_pair,
+                                         crossover, mutate)[:config.n_elites + config.n_children]
+        return np.concatenate([rest, immigrants])
+
+    def unmutated(rng, population, fitness, config, select_pair, crossover, mutate):
+        return reference_next_generation(rng, population, fitness, config, select_pair, crossover,
+                                         lambda rng, genome, bounds, rate: np.array(genome, dtype=float))
+
+    return [
+        ("you draw each pair just before its crossover: draw all the pairs first (one select_pair call per "
+         "pair, 9 for the paper), then cross and mutate pair by pair. Same GA, but another order of draws.",
+         interleaved),
+        ("you draw the immigrants before the children: the library draws them last.", immigrants_first),
+        ("your children are not mutated: pass each child through mutate(rng, child, config.bounds, "
+         "config.mutation_rate) as soon as the crossover makes it.", unmutated),
+    ]
+
+
+def _role(row: int, config) -> str:
+    if row < config.n_elites:
+        return f"elite {row}"
+    if row < config.n_elites + config.n_children:
+        return f"child {row - config.n_elites} (of pair {(row - config.n_elites) // 2})"
+    return f"immigrant {row - config.n_elites - config.n_children}"
+
+
+def _generation_cases():
+    from quadlib.evolution.config import GAConfig
+
+    paper = GAConfig.paper(frequency=0.12, mutation_rate=0.5)  # mutations show up in 6 seeds
+    other = GAConfig.paper(frequency=0.12, population=12, elites=3, pairs=3, mutation_rate=0.5)
+    cases = []
+    for config in (paper, other):
+        population = config.bounds.sample(np.random.default_rng(21), config.population)
+        fitness = np.sort(np.random.default_rng(22).random(config.population) * 6)[::-1]
+        cases.append((config, population, fitness))
+    return cases
+
+
+def _generation_body(fn):
+    def body(report):
+        outputs = []
+        for config, population, fitness in _generation_cases():
+            for seed in ROLE_SEEDS:
+                given = population.copy()
+                result = fn(np.random.default_rng(seed), given, fitness.copy(), config, reference_roulette_pair,
+                            two_cut_crossover, point_mutation)
+                if result is None:
+                    return report.fail("your function returned None: did you forget the `return`?")
+                new = np.asarray(result, dtype=float)
+                if new.shape != population.shape:
+                    return report.fail(f"with population {config.population}, {config.n_elites} elites and "
+                                       f"{config.pairs} pairs the new population must have shape {population.shape} "
+                                       f"({config.n_elites} elites + {config.n_children} children + "
+                                       f"{config.n_immigrants} immigrants); yours has {new.shape}.")
+                if not np.array_equal(given, population):
+                    return report.fail("your function changes the population it was given: build a new array.")
+                ref = reference_next_generation(np.random.default_rng(seed), population, fitness, config,
+                                                reference_roulette_pair, two_cut_crossover, point_mutation)
+                outputs.append((config, population, fitness, seed, new, ref))
+        bad = next(((c, p, f, s, n, r) for c, p, f, s, n, r in outputs if not np.array_equal(n, r)), None)
+        if bad is None:
+            return report.expect(True, "with the same seed and the reference operators it makes the library's "
+                                       "next generation, row by row and bit for bit (elites, children, immigrants; "
+                                       "2 settings x 6 seeds).", "")
+        config, population, fitness, seed, new, ref = bad
+        elites_ok = np.array_equal(new[:config.n_elites], population[:config.n_elites])
+        if not report.expect(elites_ok, "", f"the first {config.n_elites} rows must be the elites: the best "
+                                            f"{config.n_elites} of the population (it comes sorted best first), "
+                                            "copied unchanged."):
+            return
+        for message, mistaken in _generation_mistakes():
+            if all(np.array_equal(n, mistaken(np.random.default_rng(s), p, f, c, reference_roulette_pair,
+                                              two_cut_crossover, point_mutation)) for c, p, f, s, n, _ in outputs):
+                return report.fail(message)
+        row = int(np.flatnonzero(np.any(new != ref, axis=1))[0])
+        gene = int(np.flatnonzero(new[row] != ref[row])[0])
+        report.fail(f"with rng = np.random.default_rng({seed}), population {config.population}, {config.n_elites} "
+                    f"elites and {config.pairs} pairs, your new population first differs from the reference at row "
+                    f"{row}, {_role(row, config)}, gene {gene}: yours {new[row, gene]!r}, the reference's "
+                    f"{ref[row, gene]!r}. The order: elites; all pairs drawn; per pair the crossover, then each "
+                    "child's mutation; then config.bounds.sample(rng, config.n_immigrants).")
+    return body
+
+
+def check_next_generation(next_generation) -> bool:
+    """Check the student's ``next_generation``; prints what passes or what to fix."""
+    return check_function(GENERATION, next_generation,
+                          "next_generation(rng, population, fitness, config, select_pair, crossover, mutate)",
+                          _generation_body)
+
+
+def use_next_generation(next_generation):
+    """The generation step the cells below use: the student's once it passes, else the reference."""
+    return yours_or_reference(GENERATION, next_generation, reference_next_generation, check_next_generation)
+
+
+# == the library's GA, run beside the student's ==========================================================
+def library_ga_curve(spec, config, generations: int, seed: int, evaluator=None) -> dict:
+    """quadlib's GA run: its curves (``ga_baseline.history_curves``) and best genome and fitness."""
+    from quadlib.course.experiments.ga_baseline import history_curves
+    from quadlib.evolution import evolve
+
+    result = evolve(spec, config, generations=generations, seed=seed, evaluator=evaluator, stream=None)
+    return {**history_curves(result.history), "best_genome": result.best_genome, "best_fitness": result.best_fitness}

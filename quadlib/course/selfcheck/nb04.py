@@ -1,78 +1,305 @@
-"""Self-check for notebook 04's exercise: which genes drive a URDF joint.
+"""Self-checks for notebook 04's exercises: one leg in URDF, and the joints' genes found by name.
 
-The student writes ``urdf_joint_genes(j)``: for the URDF joint index ``j`` (0..7, the
-file's order FR-prox, FR-dist, FL-prox, FL-dist, HR-prox, HR-dist, HL-prox, HL-dist)
-it returns the three gene indices (max_angle, offset, phase) of the triplet that
-drives it. The check compares with ``PAPER_INDEX_OF_URDF_JOINT`` and names the
-usual mistakes by trying each one.
+- ``check_leg_urdf(fn)``: ``fn(body, leg) -> str``, the URDF text of one leg of the paper's body
+  (``Morphology`` in ``hip_mode="paper"``): its two links (``{leg}-prox``, ``{leg}-dist``) and two
+  joints (``{leg}-hip``, ``{leg}-knee``). The check reads the XML, then loads the leg on quadlib's
+  torso in a headless (DIRECT) PyBullet client, silenced, and compares what PyBullet made of it with
+  the library's body: masses, capsule lengths and radii, where each collision shape and joint sits,
+  joint types, axes and limits, and the ``<contact>`` numbers, for all four legs and a body with other
+  numbers (so the numbers must come from ``body``).
+- ``check_genes_of_joints(fn)``: ``fn(joint_names) -> list`` of the three gene indices (max_angle,
+  offset, phase) driving each joint, found from the joint names PyBullet reports (``RF-hip`` ...),
+  for the file's order and for a file that lists the legs in another order.
+
+The library's URDF text is never changed here: the checks read it, they do not write bodies.
+``SOLVED_BY`` names the library's own answers, which the notebook's cells never mention.
 """
 
 from __future__ import annotations
 
+import contextlib
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+
 import numpy as np
 
-from quadlib.gait import GENE_NAMES
-from quadlib.body.morphology import PAPER_INDEX_OF_URDF_JOINT, URDF_LINKS
-from quadlib.course.selfcheck import check_function
+from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, URDF_LEG_ORDER, URDF_LINKS
+from quadlib.course.selfcheck import check_function, yours_or_reference
+from quadlib.gait import GENE_NAMES, JOINT_NAMES, LEGS
 
-TITLE = "urdf_joint_genes"
+SOLVED_BY = ("to_urdf", "PAPER_INDEX_OF_URDF_JOINT", "URDF_LINKS")
+
+# == one leg in URDF ====================================================================================
+LEG = "leg_urdf"
+OTHER_BODY = PAPER_BODY.replace(torso_length=0.4, prox_length=0.07, prox_mass=0.25, dist_radius=0.03, dist_mass=0.15)
+TOLERANCE = 1e-6  # m, kg: the library writes str() of each computed float; close is right here
 
 
-def expected(j: int) -> list[int]:
-    k = PAPER_INDEX_OF_URDF_JOINT[j]
-    return [2 + 3 * k, 3 + 3 * k, 4 + 3 * k]
+def library_urdf_lines(body) -> list[str]:
+    return body.to_urdf().splitlines()
 
 
-def _mistakes():
-    mapping = PAPER_INDEX_OF_URDF_JOINT
+def library_leg_urdf(body, leg: str) -> str:
+    """The library's URDF text of one leg: its two links and two joints, as the file has them."""
+    lines = library_urdf_lines(body)
+    start = lines.index(f'  <link name="{leg}-prox">')
+    end = next(i for i in range(start, len(lines)) if lines[i] == f'  <joint name="{leg}-knee" type="continuous">')
+    return "\n".join(lines[start:end + 6]) + "\n"
+
+
+def library_torso_urdf(body) -> str:
+    """The library's URDF text of the torso link."""
+    lines = library_urdf_lines(body)
+    return "\n".join(lines[2:lines.index("  </link>") + 1]) + "\n"
+
+
+def _robot(body, leg_text: str) -> str:
+    return f'<?xml version="1.0"?>\n<robot name="one-leg">\n{library_torso_urdf(body)}{leg_text}</robot>\n'
+
+
+def _structure_problem(text: str, leg: str) -> str | None:
+    """What is wrong with the leg's XML before PyBullet sees it (PyBullet's own errors are terse), or None."""
+    try:
+        root = ET.fromstring(f"<robot>{text}</robot>")
+    except ET.ParseError as exc:
+        return (f"your text is not well-formed XML ({exc}; line numbers count from your text's first line). "
+                "Check that every tag is closed (<mass value=\"0.2\"/> or <link ...> ... </link>) and quoted.")
+    links = {link.get("name"): link for link in root.findall("link")}
+    joints = {joint.get("name"): joint for joint in root.findall("joint")}
+    want_links, want_joints = [f"{leg}-prox", f"{leg}-dist"], [f"{leg}-hip", f"{leg}-knee"]
+    if sorted(links) != sorted(want_links) or sorted(joints) != sorted(want_joints):
+        return (f"the {leg} leg has two links named {want_links} and two joints named {want_joints}; your text has "
+                f"links {sorted(map(str, links))} and joints {sorted(map(str, joints))}.")
+    for name, link in links.items():
+        for path in ("inertial/mass", "inertial/inertia", "collision/geometry/capsule", "collision/origin"):
+            if link.find(path) is None:
+                return f"link {name} needs <{path.replace('/', '> <')}> (see the torso's link above)."
+    parents = {f"{leg}-hip": ("torso", f"{leg}-prox"), f"{leg}-knee": (f"{leg}-prox", f"{leg}-dist")}
+    for name, joint in joints.items():
+        for tag in ("parent", "child", "origin", "axis"):
+            if joint.find(tag) is None:
+                return f"joint {name} needs a <{tag} .../> element."
+        got = (joint.find("parent").get("link"), joint.find("child").get("link"))
+        if got != parents[name]:
+            return (f"joint {name} must join parent {parents[name][0]} to child {parents[name][1]}; yours joins "
+                    f"{got[0]} to {got[1]}.")
+    return None
+
+
+def _contact(text: str, leg: str) -> dict:
+    root = ET.fromstring(f"<robot>{text}</robot>")
+    out = {}
+    for link in root.findall("link"):
+        friction, scaling = link.find("contact/lateral_friction"), link.find("contact/inertia_scaling")
+        out[link.get("name")] = (None if friction is None else float(friction.get("value")),
+                                 None if scaling is None else float(scaling.get("value")))
+    return out
+
+
+_JOINT_TYPES = {0: "revolute (continuous)", 1: "prismatic", 2: "spherical", 3: "planar", 4: "fixed"}  # pybullet's
+
+
+@contextlib.contextmanager
+def _direct_client():
+    """A headless PyBullet client, its C output silenced, disconnected at the end."""
+    from quadlib.worlds._pybullet import p
+    from quadlib.worlds._silence import silenced
+
+    with silenced():
+        client = p.connect(p.DIRECT)
+    try:
+        yield p, client
+    finally:
+        p.disconnect(physicsClientId=client)
+
+
+def loaded_leg(urdf_text: str) -> list[dict]:
+    """What PyBullet makes of a URDF file (torso + one leg): per joint, its numbers, in file order."""
+    from quadlib.worlds._silence import silenced
+
+    fd, path = tempfile.mkstemp(suffix=".urdf", prefix="quadlib-leg-")
+    with os.fdopen(fd, "w") as handle:
+        handle.write(urdf_text)
+    try:
+        with _direct_client() as (p, client):
+            with silenced():
+                body = p.loadURDF(path, physicsClientId=client)
+            rows = []
+            for j in range(p.getNumJoints(body, physicsClientId=client)):
+                info = p.getJointInfo(body, j, physicsClientId=client)
+                shape = p.getCollisionShapeData(body, j, physicsClientId=client)
+                rows.append({
+                    "joint": info[1].decode(), "link": info[12].decode(), "type": _JOINT_TYPES.get(info[2], str(info[2])),
+                    "limits": (info[8], info[9]), "axis": np.array(info[13]), "parent": info[16],
+                    "joint origin": np.array(info[14]), "mass": p.getDynamicsInfo(body, j, physicsClientId=client)[0],
+                    "shape": shape[0][2] if shape else None,
+                    "capsule": np.array(shape[0][3][:2]) if shape else np.zeros(2),
+                    "collision origin": np.array(shape[0][5]) if shape else np.zeros(3),
+                    "link position": np.array(p.getLinkState(body, j, computeForwardKinematics=True,
+                                                             physicsClientId=client)[4]),
+                })
+            return rows
+    finally:
+        os.unlink(path)
+
+
+_FIELD_HINTS = {
+    "mass": "the link's <inertial><mass value=.../></inertial> (body.prox_mass, body.dist_mass, kg)",
+    "capsule": "the <capsule length=... radius=.../> of its <collision> (body.prox_length / prox_radius or "
+               "body.dist_length / dist_radius; length is the cylinder part only)",
+    "collision origin": "the <origin xyz=.../> inside its <collision>: for the upper leg the capsule's centre, "
+                        "(x, y, body.prox_center_z) with (x, y) = body.leg_xy(leg); for the lower leg "
+                        "(0, 0, body.dist_center_offset)",
+    "joint origin": "the joint's <origin xyz=.../>: the hip at the torso's centre, 0 0 0 (quirk 1); the knee at the "
+                    "upper capsule's centre, the same xyz as that capsule's collision origin (quirk 2)",
+    "axis": "the joint's <axis xyz=\"0 1 0\"/>: every leg swings fore and aft, about y",
+    "type": "the joint's type: continuous (a revolute joint without limits), as the paper's file",
+    "limits": "the joint's limits: a continuous joint has none (a <limit> element locks or bounds it)",
+    "link position": "where the link's frame lands (its joint's origin, chained from the torso)",
+}
+
+
+def _compare(mine: list[dict], ref: list[dict], body_label: str, leg: str) -> str | None:
+    if len(mine) != len(ref):
+        return f"PyBullet found {len(mine)} joints in your {leg} leg, expected {len(ref)}."
+    for got, want in zip(mine, ref):
+        if (got["joint"], got["link"]) != (want["joint"], want["link"]):
+            return (f"in the file's order the joints must be {want['joint']} (child link {want['link']}) first: "
+                    f"yours is {got['joint']} (child {got['link']}). Write the hip and its upper leg, then the knee.")
+        if got["type"] != want["type"]:
+            return (f"{body_label}, leg {leg}, {want['joint']}: PyBullet reads a {got['type']} joint, the library's "
+                    f"body has a {want['type']} one. That comes from {_FIELD_HINTS['type']}.")
+        for key in ("mass", "capsule", "collision origin", "joint origin", "axis", "limits", "link position"):
+            a, b = np.atleast_1d(np.asarray(got[key], dtype=float)), np.atleast_1d(np.asarray(want[key], dtype=float))
+            if a.shape != b.shape or not np.allclose(a, b, atol=TOLERANCE, rtol=0):
+                return (f"{body_label}, leg {leg}, {want['joint']} / {want['link']}: PyBullet reads {key} "
+                        f"{np.round(a, 6).tolist()}, the library's body has {np.round(b, 6).tolist()}. "
+                        f"That number comes from {_FIELD_HINTS[key]}.")
+    return None
+
+
+def _leg_body(fn):
+    def body(report):
+        for body_numbers, label in ((PAPER_BODY, "the paper's body"), (OTHER_BODY, "a body with other numbers")):
+            for leg in URDF_LEG_ORDER:
+                text = fn(body_numbers, leg)
+                if text is None:
+                    return report.fail("your function returned None: did you forget the `return`?")
+                if not isinstance(text, str):
+                    return report.fail(f"return the URDF text as one string; you returned a {type(text).__name__}.")
+                problem = _structure_problem(text, leg)
+                if problem:
+                    return report.fail(f"{label}, leg {leg}: {problem}")
+                contact = _contact(text, leg)
+                wanted = (body_numbers.lateral_friction, body_numbers.inertia_scaling)
+                wrong = [name for name, values in contact.items() if values != wanted]
+                if wrong:
+                    return report.fail(f"link {wrong[0]}: give it the paper's <contact> block, lateral_friction "
+                                       f"{wanted[0]} and inertia_scaling {wanted[1]} (body.lateral_friction, "
+                                       f"body.inertia_scaling), as the torso has; yours: {contact[wrong[0]]}.")
+                try:
+                    mine = loaded_leg(_robot(body_numbers, text))
+                except Exception as exc:  # pybullet.error: PyBullet's parser refused the file
+                    return report.fail(f"{label}, leg {leg}: PyBullet could not load your leg ({exc}). Look at the "
+                                       "torso's link above for the elements a link needs.")
+                problem = _compare(mine, loaded_leg(_robot(body_numbers, library_leg_urdf(body_numbers, leg))),
+                                   label, leg)
+                if problem:
+                    return report.fail(problem)
+        report.expect(True, "all four legs load in PyBullet with the library's masses, capsules, joint origins, "
+                            "axes and (no) limits, on the paper's body and on one with other numbers.", "")
+        report.expect(True, "the <contact> blocks carry the paper's friction and inertia scaling.", "")
+    return body
+
+
+def check_leg_urdf(leg_urdf) -> bool:
+    """Check the student's ``leg_urdf(body, leg) -> str``; prints what passes or what to fix."""
+    return check_function(LEG, leg_urdf, "leg_urdf(body, leg)", _leg_body)
+
+
+def use_leg_urdf(leg_urdf):
+    """The leg writer the cells below use: the student's once it passes, else the library's own text."""
+    return yours_or_reference(LEG, leg_urdf, library_leg_urdf, check_leg_urdf)
+
+
+# == the joints' genes, by name =========================================================================
+GENES = "genes_of_joints"
+FILE_JOINTS = tuple(f"{leg}-{'hip' if segment == 'prox' else 'knee'}"
+                    for leg, segment in (link.split("-") for link in URDF_LINKS))
+OTHER_ORDER = tuple(f"{leg}-{part}" for leg in ("LH", "RH", "LF", "RF") for part in ("knee", "hip"))
+
+
+def reference_genes_of_joints(joint_names) -> list[list[int]]:
+    """For each joint name (``RF-hip`` ...), the gene indices [max_angle, offset, phase] that drive it."""
+    genes = []
+    for name in joint_names:
+        leg, part = str(name).split("-")
+        k = JOINT_NAMES.index(f"{leg}-{'prox' if part == 'hip' else 'dist'}")
+        genes.append([2 + 3 * k, 3 + 3 * k, 4 + 3 * k])
+    return genes
+
+
+def _genes_mistakes():
+    by_position = [[2 + 3 * j, 3 + 3 * j, 4 + 3 * j] for j in range(8)]
     return [
-        ("you used the URDF index as if it were the paper's joint index: the URDF lists FR (= RF) first, the "
-         "paper LH first. Look the paper's joint up first: k = PAPER_INDEX_OF_URDF_JOINT[j].",
-         lambda j: [2 + 3 * j, 3 + 3 * j, 4 + 3 * j]),
-        ("the first two genes are frequency and force: joint k's triplet starts at gene 2 + 3 * k, not 3 * k.",
-         lambda j: [3 * mapping[j], 3 * mapping[j] + 1, 3 * mapping[j] + 2]),
-        ("two things: look the paper's joint up (k = PAPER_INDEX_OF_URDF_JOINT[j]), and skip the first two genes "
-         "(frequency and force): the triplet is genes 2 + 3k, 3 + 3k, 4 + 3k.",
-         lambda j: [3 * j, 3 * j + 1, 3 * j + 2]),
-        ("the triplet is in the order max_angle, offset, phase: give the indices in that order.",
-         lambda j: sorted(expected(j), reverse=True)),
+        ("you gave joint j the genes of paper joint j: the file's order is not the genes' order. Find each "
+         "joint's paper index by its name: RF-hip is the RF leg's upper segment, JOINT_NAMES.index('RF-prox').",
+         lambda names: by_position[:len(names)]),
+        ("the triplets start after the first two genes (frequency and force): paper joint k's are genes "
+         "2 + 3k, 3 + 3k, 4 + 3k.", lambda names: [[g - 2 for g in t] for t in reference_genes_of_joints(names)]),
+        ("hip and knee are the other way round: the hip moves the upper segment (prox), the knee the lower one "
+         "(dist).", lambda names: reference_genes_of_joints(
+             [n.replace("hip", "x").replace("knee", "hip").replace("x", "knee") for n in names])),
+        ("your answer is right for the file's order but not for the other: find each joint from its name, do not "
+         "write the file's order into your function.", lambda names: reference_genes_of_joints(FILE_JOINTS)),
     ]
 
 
-def _as_indices(result):
+def _as_triplets(result, n: int):
     try:
         values = np.asarray(result, dtype=float)
     except (TypeError, ValueError):
         return None
-    if values.shape != (3,) or not np.all(np.mod(values, 1) == 0):
+    if values.shape != (n, 3) or not np.all(np.mod(values, 1) == 0):
         return None
-    return [int(v) for v in values]
+    return values.astype(int).tolist()
 
 
-def _body(fn):
+def _genes_body(fn):
     def body(report):
-        got = {j: fn(j) for j in range(8)}
-        indices = {j: _as_indices(v) for j, v in got.items()}
-        bad = [j for j, v in indices.items() if v is None]
-        if bad:
-            j = bad[0]
-            return report.fail(f"for j = {j} your function returned {got[j]!r}: it should return three whole "
-                               "numbers, the gene indices of max_angle, offset and phase.")
-        report.expect(True, "it returns three gene indices for every URDF joint.", "")
-        if all(indices[j] == expected(j) for j in range(8)):
-            report.expect(True, "every URDF joint gets the genes of the paper's joint that drives it "
-                                f"(j0 = {URDF_LINKS[0]} -> genes {expected(0)}: "
-                                f"{', '.join(GENE_NAMES[g] for g in expected(0))}).", "")
-            return
-        for message, mistaken in _mistakes():
-            if all(indices[j] == mistaken(j) for j in range(8)):
-                return report.fail(message)
-        j = next(j for j in range(8) if indices[j] != expected(j))
-        report.fail(f"URDF joint {j} ({URDF_LINKS[j]}): expected genes {expected(j)} "
-                    f"({', '.join(GENE_NAMES[g] for g in expected(j))}), got {indices[j]}.")
+        for names, label in ((FILE_JOINTS, "the paper's file"), (OTHER_ORDER, "a file with the legs in another order")):
+            result = fn(list(names))
+            got = _as_triplets(result, len(names))
+            if got is None:
+                return report.fail(f"for {label} ({len(names)} joint names) return a list of {len(names)} triplets "
+                                   f"of gene indices, one [max_angle, offset, phase] per joint; you returned "
+                                   f"{result!r}.")
+            if got == reference_genes_of_joints(names):
+                continue
+            for message, mistaken in _genes_mistakes():
+                if got == mistaken(list(names)):
+                    return report.fail(message)
+            j = next(j for j in range(len(names)) if got[j] != reference_genes_of_joints(names)[j])
+            want = reference_genes_of_joints(names)[j]
+            return report.fail(f"{label}: joint {j} ({names[j]}) is driven by genes {want} "
+                               f"({', '.join(GENE_NAMES[g] for g in want)}); you gave {got[j]}.")
+        k0 = PAPER_INDEX_OF_URDF_JOINT[0]
+        report.expect(True, f"every joint of the paper's file gets its triplet (joint 0, {FILE_JOINTS[0]}, is paper "
+                            f"joint {k0}: genes {reference_genes_of_joints(FILE_JOINTS)[0]}), the same as the "
+                            "library's mapping.", "")
+        report.expect(True, "it finds the joints by name: a file with the legs in another order maps right too.", "")
     return body
 
 
-def check_urdf_joint_genes(urdf_joint_genes) -> bool:
-    """Check the student's ``urdf_joint_genes``; prints what passes or what to fix, returns True if all pass."""
-    return check_function(TITLE, urdf_joint_genes, "urdf_joint_genes(j)", _body)
+def check_genes_of_joints(genes_of_joints) -> bool:
+    """Check the student's ``genes_of_joints(joint_names)``; prints what passes or what to fix."""
+    return check_function(GENES, genes_of_joints, "genes_of_joints(joint_names)", _genes_body)
+
+
+def use_genes_of_joints(genes_of_joints):
+    """The mapping the cells below use: the student's once it passes, else the reference."""
+    return yours_or_reference(GENES, genes_of_joints, reference_genes_of_joints, check_genes_of_joints)
+
+
+assert sorted(FILE_JOINTS) == sorted(OTHER_ORDER) and {n.split("-")[0] for n in FILE_JOINTS} == set(LEGS)

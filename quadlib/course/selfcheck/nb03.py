@@ -329,7 +329,13 @@ def _roulette_body(fn):
 def _roulette_edges(fn, report):
     """All fitnesses equal, and only one above the minimum: the weights left sum to 0, draw uniformly."""
     equal = np.full(4, 1.5)
-    pairs, problem = _pairs(fn, equal, 1200, seed=1)
+    zero_sum = ("every weight is 0, and weight / sum is 0 / 0: when the weights left sum to 0, draw uniformly among "
+                "the individuals not chosen yet (rng.integers)")
+    try:
+        pairs, problem = _pairs(fn, equal, 1200, seed=1)
+    except Exception as exc:  # typically numpy's "probabilities contain NaN"
+        return report.fail(f"with all fitnesses equal your code raised {type(exc).__name__}: {exc}. There "
+                           + zero_sum + ".")
     if problem:
         return report.fail("when every fitness is equal: " + problem)
     share = np.bincount(pairs.ravel(), minlength=4) / pairs.size
@@ -341,7 +347,11 @@ def _roulette_edges(fn, report):
                          f"distinct: {distinct})."):
         return
     lone = np.array([0.0, 0.0, 5.0, 0.0])
-    pairs, problem = _pairs(fn, lone, 600, seed=2)
+    try:
+        pairs, problem = _pairs(fn, lone, 600, seed=2)
+    except Exception as exc:
+        return report.fail(f"with fitness {lone.tolist()} your code raised {type(exc).__name__}: {exc}. After the "
+                           "first parent (#2) the weights left are all 0: " + zero_sum + ".")
     if problem:
         return report.fail("when only one fitness is above the minimum: " + problem)
     second = np.bincount(pairs[:, 1], minlength=4) / len(pairs)

@@ -274,13 +274,6 @@ def test_a_mutation_in_place_is_named(capsys):
     assert "in place" in problems(capsys)[0]
 
 
-@pytest.mark.parametrize("k", range(3))
-def test_each_listed_mutation_mistake_is_named(capsys, k):
-    message, mistaken = nb03._mutation_mistakes()[k]
-    assert nb03.check_mutation(mistaken) is False
-    assert problems(capsys)[0] == message
-
-
 def test_an_unlisted_mutation_difference_names_the_child_and_gene(capsys):
     def uniform_call(rng, genome, bounds, rate):
         genome = np.array(genome, dtype=float)
@@ -311,10 +304,11 @@ def test_the_reference_generation_passes_its_check():
     assert nb03.check_next_generation(nb03.reference_next_generation) is True
 
 
-@pytest.mark.parametrize("k", range(3))
-def test_each_listed_generation_mistake_is_named(capsys, k):
-    message, mistaken = nb03._generation_mistakes()[k]
-    assert nb03.check_next_generation(mistaken) is False
+@pytest.mark.parametrize("check, mistakes, k", [(nb03.check_mutation, nb03._mutation_mistakes, k) for k in range(3)]
+                         + [(nb03.check_next_generation, nb03._generation_mistakes, k) for k in range(3)])
+def test_each_listed_mistake_of_mutation_and_generation_is_named(capsys, check, mistakes, k):
+    message, mistaken = mistakes()[k]
+    assert check(mistaken) is False
     assert problems(capsys)[0] == message
 
 

@@ -171,3 +171,12 @@ def test_the_other_body_differs_where_a_leg_takes_its_numbers():
     other = nb04.OTHER_BODY
     assert other.leg_xy("RF") != PAPER_BODY.leg_xy("RF") and other.prox_mass != PAPER_BODY.prox_mass
     assert np.isfinite(other.prox_center_z)
+
+
+def test_the_librarys_legs_settle_at_the_height_of_the_3d_worlds_body():
+    from quadlib.worlds._pybullet import p
+    from quadlib.worlds.world3d import World3D
+
+    with World3D(PAPER_BODY) as world:
+        z = p.getBasePositionAndOrientation(world.body, physicsClientId=world.client)[0][2]
+    assert nb04.settled_height(nb04.library_leg_urdf) == z

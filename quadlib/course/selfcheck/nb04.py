@@ -114,34 +114,40 @@ def _direct_client():
         p.disconnect(physicsClientId=client)
 
 
-def loaded_leg(urdf_text: str) -> list[dict]:
-    """What PyBullet makes of a URDF file (torso + one leg): per joint, its numbers, in file order."""
-    from quadlib.worlds._silence import silenced
-
-    fd, path = tempfile.mkstemp(suffix=".urdf", prefix="quadlib-leg-")
+@contextlib.contextmanager
+def _urdf_in_direct_client(urdf_text: str):
+    """A headless client (``_direct_client``) and the path of a temporary file holding ``urdf_text``."""
+    fd, path = tempfile.mkstemp(suffix=".urdf", prefix="quadlib-course-")
     with os.fdopen(fd, "w") as handle:
         handle.write(urdf_text)
     try:
         with _direct_client() as (p, client):
-            with silenced():
-                body = p.loadURDF(path, physicsClientId=client)
-            rows = []
-            for j in range(p.getNumJoints(body, physicsClientId=client)):
-                info = p.getJointInfo(body, j, physicsClientId=client)
-                shape = p.getCollisionShapeData(body, j, physicsClientId=client)
-                rows.append({
-                    "joint": info[1].decode(), "link": info[12].decode(), "type": _JOINT_TYPES.get(info[2], str(info[2])),
-                    "limits": (info[8], info[9]), "axis": np.array(info[13]), "parent": info[16],
-                    "joint origin": np.array(info[14]), "mass": p.getDynamicsInfo(body, j, physicsClientId=client)[0],
-                    "shape": shape[0][2] if shape else None,
-                    "capsule": np.array(shape[0][3][:2]) if shape else np.zeros(2),
-                    "collision origin": np.array(shape[0][5]) if shape else np.zeros(3),
-                    "link position": np.array(p.getLinkState(body, j, computeForwardKinematics=True,
-                                                             physicsClientId=client)[4]),
-                })
-            return rows
+            yield p, client, path
     finally:
         os.unlink(path)
+
+
+def _joint_row(p, client, body, j) -> dict:
+    info = p.getJointInfo(body, j, physicsClientId=client)
+    shape = p.getCollisionShapeData(body, j, physicsClientId=client)
+    return {
+        "joint": info[1].decode(), "link": info[12].decode(), "type": _JOINT_TYPES.get(info[2], str(info[2])),
+        "limits": (info[8], info[9]), "axis": np.array(info[13]), "parent": info[16],
+        "joint origin": np.array(info[14]), "mass": p.getDynamicsInfo(body, j, physicsClientId=client)[0],
+        "capsule": np.array(shape[0][3][:2]) if shape else np.zeros(2),
+        "collision origin": np.array(shape[0][5]) if shape else np.zeros(3),
+        "link position": np.array(p.getLinkState(body, j, computeForwardKinematics=True, physicsClientId=client)[4]),
+    }
+
+
+def loaded_leg(urdf_text: str) -> list[dict]:
+    """What PyBullet makes of a URDF file (torso + one leg): per joint, its numbers, in file order."""
+    from quadlib.worlds._silence import silenced
+
+    with _urdf_in_direct_client(urdf_text) as (p, client, path):
+        with silenced():
+            body = p.loadURDF(path, physicsClientId=client)
+        return [_joint_row(p, client, body, j) for j in range(p.getNumJoints(body, physicsClientId=client))]
 
 
 _FIELD_HINTS = {
@@ -211,6 +217,25 @@ def _leg_body(fn):
                             "axes and (no) limits, on the paper's body and on one with other numbers.", "")
         report.expect(True, "the <contact> blocks carry the paper's friction and inertia scaling.", "")
     return body
+
+
+def settled_height(leg_writer, body=PAPER_BODY, steps: int = 200) -> float:
+    """Torso height (m) after a body made of quadlib's torso and ``leg_writer``'s four legs is dropped and settles.
+
+    The paper's drop: torso at (0, 0, 0.5) m, gravity -10 m/s^2, ``steps`` steps of 1/240 s on a plane
+    (docs/reference-model.md, "Simulation and control"). For the course's picture only: runs use World3D.
+    """
+    from quadlib.worlds._silence import silenced
+
+    text = _robot(body, "".join(leg_writer(body, leg) for leg in URDF_LEG_ORDER)).replace("one-leg", "quadruped")
+    with _urdf_in_direct_client(text) as (p, client, path):
+        with silenced():
+            p.createMultiBody(0, p.createCollisionShape(p.GEOM_PLANE, physicsClientId=client), physicsClientId=client)
+            robot = p.loadURDF(path, [0, 0, 0.5], physicsClientId=client)
+        p.setGravity(0, 0, -10, physicsClientId=client)
+        for _ in range(steps):
+            p.stepSimulation(physicsClientId=client)
+        return float(p.getBasePositionAndOrientation(robot, physicsClientId=client)[0][2])
 
 
 def check_leg_urdf(leg_urdf) -> bool:

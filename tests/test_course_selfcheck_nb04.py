@@ -59,7 +59,8 @@ def test_numbers_typed_in_for_the_paper_body_fail_on_a_body_with_other_numbers(c
 
 
 def test_a_limit_on_a_joint_is_named(capsys):
-    limited = edited('type="continuous">', 'type="revolute">\n    <limit lower="-1" upper="1" effort="5" velocity="1"/>')
+    limit = '\n    <limit lower="-1" upper="1" effort="5" velocity="1"/>'
+    limited = edited('type="continuous">', 'type="revolute">' + limit)
     assert nb04.check_leg_urdf(limited) is False
     assert "limits" in problems(capsys)[0]
 
@@ -75,7 +76,7 @@ def test_wrong_names_are_listed(capsys):
 
 
 def test_a_joint_with_the_wrong_parent_is_named(capsys):
-    assert nb04.check_leg_urdf(edited('<parent link="torso"/>', '<parent link="{leg}"/>'.replace("{leg}", "torso2"))) is False
+    assert nb04.check_leg_urdf(edited('<parent link="torso"/>', '<parent link="RF-dist"/>')) is False
     assert "must join parent torso" in problems(capsys)[0]
 
 
@@ -88,7 +89,8 @@ def test_a_missing_contact_block_is_named(capsys):
 
 
 def test_a_missing_inertia_element_is_named_before_pybullet_sees_it(capsys):
-    assert nb04.check_leg_urdf(edited('      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>\n', "")) is False
+    no_inertia = edited('      <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>\n', "")
+    assert nb04.check_leg_urdf(no_inertia) is False
     assert "inertial> <inertia" in problems(capsys)[0]
 
 

@@ -88,6 +88,7 @@ def test_does_not_open_a_pybullet_gui(path):
 @each_notebook
 def test_opens_with_its_objectives(path):
     cells = read(path).cells
+    # an otter master opens with its raw ASSIGNMENT CONFIG cell (not in the student edition)
     first = cells[1] if cells[0].cell_type == "raw" and cells[0].source.startswith("# ASSIGNMENT CONFIG") else cells[0]
     assert first.cell_type == "markdown", f"{path.name}: the first cell is markdown saying what the notebook covers"
     assert re.match(r"#\s+\S", first.source), f"{path.name}: the first cell starts with a '# title'"

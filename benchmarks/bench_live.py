@@ -72,15 +72,23 @@ def run_one(method: str, seed: int, budget: int, options: dict, name: str, comma
     from quadlib.evolution import WorldSpec, evolve
 
     before = load()
+    path = OUT / f"{name}_seed{seed}.json"  # a name with a folder (levers/...) keeps levers out of saved_runs()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_suffix(".partial.json")
+
+    def keep_partial(report, optimizer) -> None:  # a run stopped from outside still leaves its history
+        rows = [{k: v for k, v in r.items() if k != "best_genome"} for r in optimizer.history]
+        partial.write_text(json.dumps({"method": method, "seed": seed, "options": options, "command": command,
+                                       "budget_episodes": budget, "history": rows}))
+
     result = evolve(WorldSpec(), method=method, seed=seed, workers=2, episodes=budget, target=TROT_FITNESS,
-                    method_options=options, stream=sys.stdout, report_every=100)
+                    method_options=options, stream=sys.stdout, report_every=100, callback=keep_partial)
     for row in result.history:  # small files: the best genome of the run is kept, not every row's
         row.pop("best_genome", None)
     result.extras.update(command=command, budget_episodes=budget, quiet_rate=quiet_rate(), load_before=before,
                          load_after=load())
-    path = OUT / f"{name}_seed{seed}.json"  # a name with a folder (levers/...) keeps levers out of saved_runs()
-    path.parent.mkdir(parents=True, exist_ok=True)
     result.save(path)
+    partial.unlink(missing_ok=True)
     return result.to_dict()
 
 

@@ -157,3 +157,29 @@ def test_success_rate_of_a_method_with_no_saved_runs_says_which_are_saved():
     from quadlib.course.experiments.live import success_rate
     with pytest.raises(KeyError, match="no saved runs"):
         success_rate("nope")
+
+
+def test_a_saved_live_runs_best_fitness_is_what_quadlib_simulate_gives(capsys):
+    import json
+    from importlib import resources
+    from quadlib.cli.main import main
+    from quadlib.course.experiments.live import saved_runs
+    best = saved_runs()["live"][0]
+    with resources.as_file(resources.files("quadlib.data").joinpath("live", "live_seed1.json")) as path:
+        assert main(["simulate", str(path), "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["fitness"]["abs_x_minus_abs_y"] == best.best_fitness
+
+
+def test_saved_runs_are_grouped_by_method_and_carry_their_command_and_budget():
+    from quadlib.course.experiments.live import saved_runs, success_rate
+    runs = saved_runs()
+    assert "live" in runs and all(r.config["method"] == m for m, rs in runs.items() for r in rs)
+    assert all("command" in r.extras and r.extras["budget_episodes"] > 0 for rs in runs.values() for r in rs)
+    assert 0.0 <= success_rate("live") <= 1.0
+
+
+def test_the_paper_ga_sentence_counts_its_races_and_the_saved_long_run():
+    from quadlib.course.experiments.live import paper_ga_reach
+    sentence = paper_ga_reach()
+    assert sentence.startswith("The paper's GA passed its own Trot (9.058) in ") and "paper_ga_trot_seed1" in sentence

@@ -99,7 +99,9 @@ def race_row(method: str, runs: list[EvolutionResult]) -> dict:
             "median_episodes": _median(episodes + [float("inf")] * over),
             "episodes": (min(episodes), max(episodes)) if episodes else None,
             "median_quiet_s": _median(quiet + [float("inf")] * over), "quiet_s": (min(quiet), max(quiet)) if quiet else None,
-            "within_180_quiet_s": sum(q <= 180 for q in quiet), "load": (min(loads), max(loads)) if loads else None,
+            "within_180_quiet_s": sum(q <= 180 for q in quiet),
+            "median_best": _median([r.best_fitness for r in runs]),
+            "best": (min(r.best_fitness for r in runs), max(r.best_fitness for r in runs)) if runs else None, "load": (min(loads), max(loads)) if loads else None,
             "budget_episodes": runs[0].extras.get("budget_episodes") if runs else None}
 
 
@@ -120,12 +122,14 @@ def _value(x, digits: int = 0) -> str:
 def print_tables(runs: dict | None = None, stream=sys.stdout) -> None:
     """The table of benchmarks/README.md (markdown), one row per saved method."""
     print("| method | seeds | passed the Trot | median (range) wall s | median (range) episodes | "
-          "median (range) quiet-equivalent s | within 180 quiet s | load average |", file=stream)
-    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |", file=stream)
+          "median (range) quiet-equivalent s | within 180 quiet s | best at the end: median (range) | "
+          "budget, episodes | load average |", file=stream)
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |", file=stream)
     for row in race_table(runs):
         print(f"| {row['method']} | {row['runs']} | {row['passed']} | {_value(row['median_wall_s'])} "
               f"({_span(row['wall_s'])}) | {_value(row['median_episodes'])} ({_span(row['episodes'])}) | "
               f"{_value(row['median_quiet_s'])} ({_span(row['quiet_s'])}) | {row['within_180_quiet_s']} | "
+              f"{_value(row['median_best'], 2)} ({_span(row['best'], 2)}) | {row['budget_episodes']} | "
               f"{_span(row['load'], 1)} |", file=stream)
 
 

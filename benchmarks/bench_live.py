@@ -130,9 +130,11 @@ def main(argv=None) -> int:
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)
         return 0
-    from quadlib.course.experiments.live import print_tables, paper_ga_reach
+    from quadlib.course.experiments.live import paper_ga_reach, print_tables, saved_runs
     if args.what == "table":
         print_tables()
+        print("\nlevers of live (data/live/levers/):\n")
+        print_tables(saved_runs("live/levers"))
     else:
         print(paper_ga_reach())
     return 0

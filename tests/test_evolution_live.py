@@ -183,3 +183,20 @@ def test_the_paper_ga_sentence_counts_its_races_and_the_saved_long_run():
     from quadlib.course.experiments.live import paper_ga_reach
     sentence = paper_ga_reach()
     assert sentence.startswith("The paper's GA passed its own Trot (9.058) in ") and "paper_ga_trot_seed1" in sentence
+
+
+def _race(reached_episodes, budget=566, best=9.5):
+    from quadlib.evolution.run import EvolutionResult
+    reached = None if reached_episodes is None else {"episodes": reached_episodes, "elapsed_s": 3 * reached_episodes}
+    return EvolutionResult(history=[], best_genome=[], best_fitness=best, config={},
+                           extras={"reached": reached, "budget_episodes": budget, "quiet_rate": 5.0,
+                                   "load_before": 1.0, "load_after": 2.0})
+
+
+def test_the_race_table_counts_passes_within_the_budget_and_takes_the_median_over_every_seed():
+    from quadlib.course.experiments.live import race_row
+    row = race_row("m", [_race(100), _race(300), _race(None, best=7.0), _race(600)])  # 600 > the budget: failed
+    assert (row["runs"], row["passed"]) == (4, 2)
+    assert row["median_episodes"] == float("inf")  # 2 of 4 passed: the median lies beyond the budget
+    assert row["episodes"] == (100, 300) and row["quiet_s"] == (20.0, 60.0) and row["within_180_quiet_s"] == 2
+    assert race_row("m", [_race(100), _race(300), _race(None)])["median_quiet_s"] == 60.0

@@ -60,14 +60,15 @@ def _passed(result: EvolutionResult) -> bool:
     return reached is not None and (budget is None or reached["episodes"] <= budget)
 
 
-def saved_runs() -> dict[str, list[EvolutionResult]]:
-    """The saved races under ``data/live/``: {method: [result per seed, by seed]} (the method as saved)."""
+def saved_runs(folder: str = FOLDER) -> dict[str, list[EvolutionResult]]:
+    """The saved races under ``data/live/``: {name: [result per seed, by seed]}; the name is the method's
+    (``folder="live/levers"``: the levers of ``live``, by lever)."""
     runs: dict[str, list] = {}
-    for stem in shipped_names(FOLDER):
+    for stem in shipped_names(folder):
         match = _RUN_NAME.fullmatch(stem)
         if match is None:
             continue
-        with resources.as_file(shipped(FOLDER, f"{stem}.json")) as path:
+        with resources.as_file(shipped(folder, f"{stem}.json")) as path:
             result = EvolutionResult.load(path)
         runs.setdefault(match["method"], []).append((int(match["seed"]), result))
     return {m: [r for _, r in sorted(pairs, key=lambda p: p[0])] for m, pairs in sorted(runs.items())}

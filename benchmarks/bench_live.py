@@ -6,7 +6,8 @@
     python benchmarks/bench_live.py run METHOD --seeds 1 2 3  # one run per seed -> data/live/METHOD_seedN.json
     python benchmarks/bench_live.py lever NAME --seeds 1 2 3  # a lever of the live method, one at a time
     python benchmarks/bench_live.py table                     # the tables of benchmarks/README.md
-    python benchmarks/bench_live.py paper-ga-reach            # item 5: how often the paper's GA reaches its Trot
+    python benchmarks/bench_live.py paper-ga-reach            # how often the paper's GA reaches its Trot
+    python benchmarks/bench_live.py levers                    # best reached at equal episodes, lever by lever
 
 Every run: the exact 3D world, frequency 0.12, |x| - |y| over 2500 steps, the paper's bounds,
 2 pool workers, stopping when the best first exceeds the Trot (``TROT_FITNESS``) or at the
@@ -113,6 +114,7 @@ def main(argv=None) -> int:
                      help="episodes (default: 300 s at the quiet rate); the levers use 566, 120 s")
     sub.add_parser("table")
     sub.add_parser("paper-ga-reach")
+    sub.add_parser("levers")
     args = parser.parse_args(argv)
     command = shlex.join(["python", "benchmarks/bench_live.py", *(sys.argv[1:] if argv is None else argv)])
     if args.what == "rate":
@@ -130,7 +132,10 @@ def main(argv=None) -> int:
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)
         return 0
-    from quadlib.course.experiments.live import paper_ga_reach, print_tables, saved_runs
+    from quadlib.course.experiments.live import paper_ga_reach, print_levers, print_tables, saved_runs
+    if args.what == "levers":
+        print_levers()
+        return 0
     if args.what == "table":
         print_tables()
         print("\nlevers of live (data/live/levers/):\n")

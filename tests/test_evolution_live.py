@@ -182,7 +182,7 @@ def test_saved_runs_are_grouped_by_method_and_carry_their_command_and_budget():
 def test_the_paper_ga_sentence_counts_its_races_and_the_saved_long_run():
     from quadlib.course.experiments.live import paper_ga_reach
     sentence = paper_ga_reach()
-    assert sentence.startswith("The paper's GA passed its own Trot (9.058) in ") and "paper_ga_trot_seed1" in sentence
+    assert sentence.startswith("The paper's GA reached its own Trot (9.058) in ") and "paper_ga_trot_seed1" in sentence
 
 
 def _race(reached_episodes, budget=566, best=9.5):

@@ -14,6 +14,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 from importlib import resources
 import statistics
@@ -26,6 +27,8 @@ from quadlib.evolution.run import EvolutionResult, load_result
 from quadlib.io import shipped, shipped_names
 
 FOLDER = "live"
+# evaluations/s of 2 warm workers on an idle machine, from CPU time (benchmarks/bench_live.py rate)
+QUIET_RATE = float(json.loads(shipped(FOLDER, "quiet_rate.json").read_text())["evaluations_per_s"])
 _RUN_NAME = re.compile(r"(?P<method>.+)_seed(?P<seed>\d+)")
 
 __all__ = ["TROT_FITNESS", "beat_the_trot", "paper_ga_reach", "print_tables", "race_table", "saved_runs",
@@ -82,6 +85,30 @@ def success_rate(method: str) -> float:
     return sum(_passed(r) for r in runs) / len(runs)
 
 
+def best_at(result: EvolutionResult, episodes: float) -> float | None:
+    """The best fitness a run had reached once it had spent ``episodes`` (its rows' ``episodes``, else
+    ``evaluations``; whole generations only); None if its first generation cost more."""
+    bests = [r["best_fitness"] for r in result.history
+             if r.get("episodes", r["evaluations"]) <= episodes and r["best_fitness"] is not None]
+    return max(bests) if bests else None
+
+
+def print_levers(budgets=(283, 566), stream=sys.stdout) -> None:
+    """Best reached at equal episodes: the levers of ``live`` (data/live/levers), the saved races, and the
+    saved GA runs of data/evolved (seed 1), one row a run (markdown)."""
+    rows = [(f"live lever: {name}", r) for name, runs in saved_runs("live/levers").items() for r in runs]
+    rows += [(name, r) for name, runs in saved_runs().items() for r in runs]
+    rows += [(f"saved {stem}", load_result(stem)) for stem in ("paper_ga_trot_seed1", "gaussian_ga_trot_seed1")]
+    print("| run | seed | " + " | ".join(f"best at {b} episodes ({b / QUIET_RATE:.0f} quiet s)" for b in budgets)
+          + " |", file=stream)
+    print("| --- | ---: |" + " ---: |" * len(budgets), file=stream)
+    for name, result in rows:
+        values = [best_at(result, b) for b in budgets]
+        spent = result.history[-1].get("episodes", result.history[-1]["evaluations"]) if result.history else 0
+        cells = [("-" if v is None or spent < b * 0.98 else f"{v:.2f}") for v, b in zip(values, budgets)]
+        print(f"| {name} | {result.config.get('seed')} | " + " | ".join(cells) + " |", file=stream)
+
+
 def _median(values) -> float:
     return statistics.median(values) if values else float("nan")
 
@@ -135,14 +162,18 @@ def print_tables(runs: dict | None = None, stream=sys.stdout) -> None:
 
 
 def paper_ga_reach(runs: dict | None = None) -> str:
-    """How often the paper's own GA reaches its own Trot: the saved races and the saved long run, in one sentence."""
+    """How often the paper's own GA reaches its own Trot: its saved races and its saved long run, in one sentence."""
     races = (saved_runs() if runs is None else runs).get("paper-ga", [])
     long_run = load_result("paper_ga_trot_seed1")
     best = max(r["best_fitness"] for r in long_run.history if r["best_fitness"] is not None)
-    budget = races[0].extras.get("budget_episodes") if races else None
+    long_text = (f"its saved run paper_ga_trot_seed1 ({len(long_run.history)} generations, {long_run.evaluations} "
+                 f"evaluations from random genomes) {'passed it' if best > TROT_FITNESS else f'ended at {best:.2f}'}")
+    if not races:
+        return (f"The paper's GA reached its own Trot ({TROT_FITNESS:.3f}) in 0 of 1 runs: {long_text}; "
+                "no race of it from scratch is saved under data/live yet.")
+    budget = races[0].extras.get("budget_episodes")
     bests = ", ".join(f"{r.best_fitness:.2f}" for r in races)
-    return (f"The paper's GA passed its own Trot ({TROT_FITNESS:.3f}) in {sum(_passed(r) for r in races)} of "
-            f"{len(races)} runs from scratch within {budget} evaluations each (300 quiet-equivalent seconds; "
-            f"best fitness reached: {bests or 'none'}), and the saved run paper_ga_trot_seed1 "
-            f"({len(long_run.history)} generations, {long_run.evaluations} evaluations) "
-            f"{'passed it' if best > TROT_FITNESS else f'ended at {best:.2f}, below it'}.")
+    passed = sum(_passed(r) for r in races) + int(best > TROT_FITNESS)
+    return (f"The paper's GA reached its own Trot ({TROT_FITNESS:.3f}) in {passed} of {len(races) + 1} runs: "
+            f"{len(races)} races from scratch of {budget} evaluations each (300 quiet-equivalent seconds; best "
+            f"reached {bests}), and {long_text}.")

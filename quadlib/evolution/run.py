@@ -141,7 +141,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     config: the GA (default ``GAConfig()``: the paper's); with a ``method`` other
         than the GAs, only its bounds are used (the frequency).
     method: a key of ``methods.EVOLVE_METHODS`` -- "paper-ga" (the default),
-        "gaussian-ga", "cmaes", "live" (see ``quadlib.evolution.live_method``);
+        "gaussian-ga", "cmaes", "live" (their settings: ``methods.EVOLVE_METHODS``);
         ``method_options`` change its settings (e.g. ``{"population": 20}``).
     generations / evaluations / episodes / time_limit (s) / target (a fitness): the
         limits, whichever comes first (``driver.Limits``); with none of them, 20 generations.

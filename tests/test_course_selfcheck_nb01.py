@@ -1,4 +1,4 @@
-"""Notebook 01's new exercises: the bit-for-bit target, the unit conversions, a named gait's phases, and their fallbacks."""
+"""Notebook 01's new exercises: the bit-for-bit target, the unit conversions, a firing order, a named gait's phases, and their fallbacks."""
 
 import math
 
@@ -144,10 +144,53 @@ def test_four_leg_phases_instead_of_eight_joint_phases_are_named(capsys):
     assert "should give 8 phases" in problems(capsys)[0]
 
 
-def test_firing_order_puts_the_larger_phase_first():
-    assert nb01.firing_order([0, 90, 180, 270]) == ["LF", "LH", "RF", "RH"]
-
-
 def test_the_phases_fallback_picks_the_reference_for_an_unfinished_stub():
     assert nb01.use_gait_phases(unfinished) is nb01._reference_gait_phases
 
+
+
+# -- the order in which the legs fire ------------------------------------------------------------------
+def right_firing_order(leg_phases, frequency=0.04):
+    peaks = [((90 - phase) % 360) * math.pi / 180 / frequency for phase in leg_phases]
+    return sorted(zip(["LH", "LF", "RH", "RF"], peaks), key=lambda pair: pair[1])
+
+
+def test_a_right_firing_order_passes_the_public_and_the_random_checks():
+    assert nb01.check_firing_order(right_firing_order) is True
+    assert nb01.check_firing_order_random(right_firing_order) is True
+
+
+def test_the_notebooks_walk_fires_each_leg_before_the_one_listed_before_it():
+    assert [leg for leg, _ in nb01._reference_firing_order([0, 90, 180, 270])] == ["LF", "LH", "RF", "RH"]
+
+
+@pytest.mark.parametrize("peak_of, start", [
+    (lambda p, f: (p - 90) % 360 * math.pi / 180 / f, "you sorted by increasing phase"),
+    (lambda p, f: (90 - p) * math.pi / 180 / f, "a leg whose phase is past 90 deg"),
+    (lambda p, f: (90 - p) % 360 / f, "the order is right but the steps are not"),
+    (lambda p, f: (-p) % 360 * math.pi / 180 / f, "a sine peaks at 90 deg"),
+])
+def test_the_usual_firing_order_mistakes_are_named(capsys, peak_of, start):
+    def wrong(leg_phases, frequency=0.04):
+        return sorted(zip(["LH", "LF", "RH", "RF"], (peak_of(p, frequency) for p in leg_phases)), key=lambda x: x[1])
+
+    assert nb01.check_firing_order(wrong) is False
+    assert start in problems(capsys)[0]
+
+
+def test_ties_in_another_order_are_told_to_keep_the_leg_order(capsys):
+    def ties_reversed(leg_phases, frequency=0.04):
+        return sorted(right_firing_order(leg_phases, frequency), key=lambda pair: (pair[1], -"LH LF RH RF".index(pair[0])))
+
+    assert nb01.check_firing_order(ties_reversed) is False
+    assert "keep the order LH, LF, RH, RF" in problems(capsys)[0]
+
+
+def test_legs_without_their_steps_are_asked_for_pairs(capsys):
+    assert nb01.check_firing_order(lambda phases, frequency=0.04: ["LF", "LH", "RF", "RH"]) is False
+    assert "(leg, step) pairs" in problems(capsys)[0]
+
+
+def test_the_firing_order_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb01.use_firing_order(unfinished) is nb01._reference_firing_order
+    assert nb01.use_firing_order(right_firing_order) is right_firing_order

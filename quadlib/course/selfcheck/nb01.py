@@ -1,4 +1,4 @@
-"""Self-checks for notebook 01's exercises: a joint's target, the units, a named gait's phases.
+"""Self-checks for notebook 01's exercises: a joint's target, the units, a firing order, a named gait's phases.
 
 Exercise 1: the student writes ``joint_target(t, max_angle, offset, phase, frequency)``:
 ``t`` in simulation steps (a number or an array), the angles in degrees as the
@@ -11,7 +11,10 @@ when it differs, names the usual mistake (degrees left unconverted, a scalar-onl
 Exercise 2 (``check_hertz``, ``check_per_step``, ``check_cycle_length``): the
 conversions between rad/step, Hz at a world's time step, and steps per cycle.
 
-Exercise 3 (``check_gait_phases``): the 8 joint phases of a named gait (pronk, pace,
+Exercise 3 (``check_firing_order``, hidden ``check_firing_order_random``): the order in
+which four leg phases fire the legs, with the step of each leg's first peak after t = 0.
+
+Exercise 4 (``check_gait_phases``): the 8 joint phases of a named gait (pronk, pace,
 trot, bound, walk), checked by the relations between the legs, not by one answer.
 
 Each ``use_...`` gives the cells below an exercise the student's function once it
@@ -322,10 +325,9 @@ def _wrap(degrees: float) -> float:
     return (degrees + 180.0) % 360.0 - 180.0
 
 
-def firing_order(leg_phases) -> list[str]:
+def _order(leg_phases) -> list[str]:
     """The legs (paper order) in the order their sinusoids peak after t = 0: a larger phase peaks sooner."""
-    peaks = [((90.0 - p) % 360.0) for p in leg_phases]
-    return [LEGS[i] for i in np.argsort(peaks, kind="stable")]
+    return [leg for leg, _ in _reference_firing_order(leg_phases)]
 
 
 def _check_one_gait(report, fn, name) -> bool:
@@ -346,7 +348,7 @@ def _check_one_gait(report, fn, name) -> bool:
         if abs(got - _wrap(want)) > 1e-6:
             hint = ""
             if name == "walk":
-                hint = (f" Yours fire in the order {', '.join(firing_order(hips))}: a joint with a larger phase is "
+                hint = (f" Yours fire in the order {', '.join(_order(hips))}: a joint with a larger phase is "
                         "further along its cycle, so it peaks SOONER; a leg that fires a quarter cycle later "
                         "needs 90 deg LESS phase.")
             return report.fail(f"{name} is {GAIT_WORDS[name]}: {b}'s phase minus {a}'s should be {_wrap(want):.0f} "
@@ -369,3 +371,108 @@ def check_gait_phases(gait_phases) -> bool:
 
 def use_gait_phases(gait_phases):
     return yours_or_reference("gait_phases", gait_phases, _reference_gait_phases, check_gait_phases)
+
+
+# -- exercise 4: the order in which the legs fire ------------------------------------------------------
+FIRING_SIGNATURE = "firing_order(leg_phases, frequency=0.04)"
+FIRING_CASES = [  # (leg phases LH, LF, RH, RF in deg, frequency in rad/step)
+    ((0, 90, 180, 270), 0.04),  # the diagonal-sequence walk of the notebook
+    ((0, 270, 180, 90), 0.04),  # the lateral-sequence walk
+    ((0, 180, 180, 0), 0.06),  # the trot: two pairs fire together
+    ((45, 300, 120, 10), 0.12),  # phases on both sides of 90 deg: some peak only in the next cycle
+    ((-90, 400, 720, 90), 0.1),  # negative phases and phases beyond 360 deg are the same phases mod 360
+]
+
+
+def _reference_firing_order(leg_phases, frequency=0.04):
+    """(leg, step) for the 4 legs, by the step of each leg's first peak at t >= 0 (a tie keeps LH, LF, RH, RF).
+
+    A leg peaks where frequency * t + phase = 90 deg (mod 360): at t = ((90 - phase) mod 360) deg / frequency.
+    """
+    peaks = {leg: ((90.0 - phase) % 360.0) * math.pi / 180.0 / frequency for leg, phase in zip(LEGS, leg_phases)}
+    return sorted(peaks.items(), key=lambda item: item[1])
+
+
+def _firing_mistakes():
+    """(message, what a function with that mistake returns) for the usual mistakes."""
+    def peaks_sorted(peak_of, reverse=False):
+        return lambda phases, f: sorted(((leg, peak_of(p, f)) for leg, p in zip(LEGS, phases)),
+                                        key=lambda item: item[1], reverse=reverse)
+    rad = math.pi / 180.0
+    return [
+        ("you sorted by increasing phase: a larger phase is further along its cycle, so it peaks SOONER. "
+         "A leg peaks where frequency * t + phase = 90 deg: at t = (90 - phase) / frequency.",
+         peaks_sorted(lambda p, f: (p - 90.0) % 360.0 * rad / f)),
+        ("a leg whose phase is past 90 deg has already peaked before t = 0: its first peak at t >= 0 is one "
+         "cycle later. Wrap the angle still to go, (90 - phase) % 360, before dividing by the frequency.",
+         peaks_sorted(lambda p, f: (90.0 - p) * rad / f)),
+        ("the order is right but the steps are not: (90 - phase) is in degrees and the frequency in rad/step; "
+         "convert the degrees to radians (* math.pi / 180) before dividing.",
+         peaks_sorted(lambda p, f: (90.0 - p) % 360.0 / f)),
+        ("a sine peaks at 90 deg, not at 0: the first peak is where frequency * t + phase = 90 deg (mod 360).",
+         peaks_sorted(lambda p, f: (-p) % 360.0 * rad / f)),
+    ]
+
+
+def _as_pairs(result, where: str):
+    """The student's result as [(leg, step), ...], or a message saying why it is not."""
+    if result is None:
+        return None, f"{where} returned None: did you forget the `return`?"
+    try:
+        pairs = [(str(leg), float(step)) for leg, step in result]
+    except (TypeError, ValueError):
+        return None, (f"{where} should return a list of 4 (leg, step) pairs, e.g. [('LF', 0.0), ('LH', 39.3), ...]; "
+                      f"got {result!r}.")
+    if sorted(leg for leg, _ in pairs) != sorted(LEGS):
+        return None, f"{where} should give each of the legs {', '.join(LEGS)} once; got {[leg for leg, _ in pairs]}."
+    return pairs, None
+
+
+def _same_pairs(got, expected) -> bool:
+    return ([leg for leg, _ in got] == [leg for leg, _ in expected]
+            and np.allclose([s for _, s in got], [s for _, s in expected], rtol=1e-9, atol=1e-9))
+
+
+def _check_firing_cases(report, fn, cases, what) -> bool:
+    for phases, frequency in cases:
+        where = f"firing_order({list(phases)}, frequency={frequency})"
+        got, problem = _as_pairs(fn(list(phases), frequency), where)
+        if problem:
+            return report.fail(problem)
+        expected = _reference_firing_order(phases, frequency)
+        if _same_pairs(got, expected):
+            continue
+        for message, mistaken in _firing_mistakes():
+            if _same_pairs(got, mistaken(phases, frequency)):
+                return report.fail(f"{where}: {message}")
+        if sorted(got, key=lambda item: item[1]) != got:
+            return report.fail(f"{where}: list the legs by the step of their first peak, earliest first.")
+        if np.allclose([dict(got)[leg] for leg in LEGS], [dict(expected)[leg] for leg in LEGS]):
+            return report.fail(f"{where}: the steps are right but legs that peak at the same step should keep the "
+                               f"order {', '.join(LEGS)} (sorted() keeps it).")
+        shown = ", ".join(f"{leg} at {step:.1f}" for leg, step in expected)
+        return report.fail(f"{where}: expected the first peaks {shown}; got "
+                           + ", ".join(f"{leg} at {step:.1f}" for leg, step in got) + ".")
+    return report.expect(True, what, "")
+
+
+def check_firing_order(firing_order) -> bool:
+    """``firing_order(leg_phases, frequency)``: (leg, step of its first peak) for the 4 legs, earliest first."""
+    what = (f"it gives the legs' first peaks in order on {len(FIRING_CASES)} patterns (the two walks, the trot, "
+            "phases past 90 deg, negative phases and phases beyond 360 deg).")
+    return check_function("firing_order", firing_order, FIRING_SIGNATURE,
+                          lambda fn: lambda report: _check_firing_cases(report, fn, FIRING_CASES, what))
+
+
+def check_firing_order_random(firing_order, count: int = 40, seed: int = 1) -> bool:
+    """The same on ``count`` random phase patterns and frequencies (seeded: the same draws every time)."""
+    rng = np.random.default_rng(seed)
+    cases = [(tuple(float(p) for p in rng.uniform(-360, 720, 4)), float(rng.uniform(0.02, 1.0)))
+             for _ in range(count)]
+    return check_function("firing_order, random patterns", firing_order, FIRING_SIGNATURE,
+                          lambda fn: lambda report: _check_firing_cases(
+                              report, fn, cases, f"it is right on {count} random phase patterns and frequencies."))
+
+
+def use_firing_order(firing_order):
+    return yours_or_reference("firing_order", firing_order, _reference_firing_order, check_firing_order)

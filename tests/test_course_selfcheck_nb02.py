@@ -201,3 +201,53 @@ def test_foot_track_refuses_a_rollout_without_segment_poses():
     run.extras.pop("segment_poses")
     with pytest.raises(PhysicsError, match="2D rollout"):
         foot_track(run)
+
+
+# -- distance and speed from the torso's path ----------------------------------------------------------
+def right_distance_and_speed(x, dt, window=1.0):
+    x = np.asarray(x, dtype=float)
+    distance = abs(x[-1] - x[0])
+    w = round(window / dt)
+    return distance, distance / ((len(x) - 1) * dt), np.max(np.abs(x[w:] - x[:-w])) / (w * dt)
+
+
+def test_a_right_distance_and_speed_passes_both_checks():
+    assert nb02.check_distance_and_speed(right_distance_and_speed) is True
+    assert nb02.check_distance_and_speed_on_a_run(right_distance_and_speed) is True
+
+
+def test_a_steady_backwards_walk_has_a_positive_distance_and_its_speed_as_top_speed():
+    distance, speed, top = nb02._reference_distance_and_speed(-0.5 * np.arange(0, 121) / 60, 1 / 60)
+    assert distance == pytest.approx(1.0) and speed == pytest.approx(0.5) and top == pytest.approx(0.5)
+
+
+def _with_top(top_of):
+    def fn(x, dt, window=1.0):
+        distance, speed, _ = right_distance_and_speed(x, dt, window)
+        return distance, speed, top_of(np.asarray(x, dtype=float), dt, window)
+    return fn
+
+
+@pytest.mark.parametrize("wrong, start", [
+    (lambda x, dt, window=1.0: (x[-1] - x[0], (x[-1] - x[0]) / ((len(x) - 1) * dt),
+                                right_distance_and_speed(x, dt, window)[2]), "the distance is how far"),
+    (lambda x, dt, window=1.0: (abs(x[-1] - x[0]), abs(x[-1] - x[0]) / (len(x) * dt),
+                                right_distance_and_speed(x, dt, window)[2]), "n samples span n - 1 intervals"),
+    (_with_top(lambda x, dt, window: np.max(np.abs(np.diff(x))) / dt), "the top speed is over a window"),
+    (_with_top(lambda x, dt, window: np.max(np.abs(x[1:] - x[:-1])) / window), "`window` is in seconds"),
+    (_with_top(lambda x, dt, window: np.max(x[round(window / dt):] - x[:-round(window / dt)]) / window),
+     "take the size of each window's displacement"),
+])
+def test_the_usual_distance_and_speed_mistakes_are_named(capsys, wrong, start):
+    assert nb02.check_distance_and_speed(wrong) is False
+    assert start in problems(capsys)[0]
+
+
+def test_two_numbers_instead_of_three_are_asked_for_three(capsys):
+    assert nb02.check_distance_and_speed(lambda x, dt, window=1.0: (1.0, 2.0)) is False
+    assert "three numbers" in problems(capsys)[0]
+
+
+def test_the_distance_and_speed_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb02.use_distance_and_speed(lambda x, dt, window=1.0: None) is nb02._reference_distance_and_speed
+    assert nb02.use_distance_and_speed(right_distance_and_speed) is right_distance_and_speed

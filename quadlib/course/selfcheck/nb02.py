@@ -9,6 +9,9 @@ walker's own servo (``quadlib.worlds.walker2d.servo_response``).
 bodies, shapes and constraints it returns, then drops the leg on a ground and drives it.
 ``check_foot_slip``: the student's ``foot_slip(x, angle, down, radius)`` on made-up feet whose
 answer is known (rolling, sliding, lifted), and ``check_foot_slip_on_a_run`` on a real rollout.
+``check_distance_and_speed``: the student's ``distance_and_speed(x, dt, window)`` (distance, mean
+speed and the fastest ``window`` seconds of a torso's path) on made-up paths whose answer is known;
+``check_distance_and_speed_on_a_run`` on a real rollout's torso path.
 
 ``make_farther``: the student writes ``make_farther(trot)``: it returns the Trot with exactly one
 gene changed (``trot.with_gene(name, value)``), within the bounds a motor and the
@@ -511,3 +514,126 @@ def check_foot_slip_on_a_run(foot_slip) -> bool:
 
 def use_foot_slip(foot_slip):
     return yours_or_reference("foot_slip", foot_slip, _reference_foot_slip, check_foot_slip)
+
+
+# -- distance and speed from the torso's path ------------------------------------------------------------
+PATH_SIGNATURE = "distance_and_speed(x, dt, window=1.0)"
+
+
+def _reference_distance_and_speed(x, dt, window=1.0):
+    """(distance m, mean speed m/s, top speed m/s over any `window` s) of a torso path x sampled every dt s."""
+    x = np.asarray(x, dtype=float)
+    distance = abs(x[-1] - x[0])
+    w = int(round(window / dt))  # samples in one window
+    top = np.max(np.abs(x[w:] - x[:-w])) / (w * dt)
+    return float(distance), float(distance / ((x.size - 1) * dt)), float(top)
+
+
+def _path_cases():
+    """(what, x, dt) made-up torso paths whose distance and speeds are known."""
+    t = np.arange(0.0, 4.0 + 1e-9, 1 / 60)
+    rocking = 0.05 * np.sin(2 * np.pi * 1.5 * t)
+    burst = np.where(t < 1.5, 0.0, np.where(t < 2.5, -0.8 * (t - 1.5), -0.8))  # still, 1 s at 0.8 m/s, still
+    return [
+        ("a torso walking backwards at 0.5 m/s, sampled at 60 Hz", -0.5 * t, 1 / 60),
+        ("a torso rocking in place while creeping forwards", rocking + 0.02 * t, 1 / 60),
+        ("a torso standing, then 1 s at 0.8 m/s backwards, then standing", burst, 1 / 60),
+        ("the same burst sampled at 120 Hz", np.interp(np.arange(0.0, 4.0 + 1e-9, 1 / 120), t, burst), 1 / 120),
+    ]
+
+
+def _path_mistakes():
+    def signed(x, dt, window=1.0):
+        d, v, top = _reference_distance_and_speed(x, dt, window)
+        return (x[-1] - x[0], (x[-1] - x[0]) / ((x.size - 1) * dt), top)
+
+    def n_intervals(x, dt, window=1.0):
+        d, v, top = _reference_distance_and_speed(x, dt, window)
+        return d, d / (x.size * dt), top
+
+    def one_sample(x, dt, window=1.0):
+        d, v, _ = _reference_distance_and_speed(x, dt, window)
+        return d, v, float(np.max(np.abs(np.diff(x))) / dt)
+
+    def window_in_samples(x, dt, window=1.0):
+        d, v, _ = _reference_distance_and_speed(x, dt, window)
+        w = max(int(round(window)), 1)  # the window's number taken as samples
+        return d, v, float(np.max(np.abs(x[w:] - x[:-w])) / window)
+
+    def signed_top(x, dt, window=1.0):
+        d, v, _ = _reference_distance_and_speed(x, dt, window)
+        w = int(round(window / dt))
+        return d, v, float(np.max(x[w:] - x[:-w]) / (w * dt))
+
+    return [
+        ("the distance is how far the torso got, |x_last - x_first|: the paper's gaits walk backwards (-x), "
+         "and a distance is never negative.", signed),
+        ("n samples span n - 1 intervals of dt: the run lasts (len(x) - 1) * dt seconds.", n_intervals),
+        ("the top speed is over a window of `window` SECONDS, i.e. round(window / dt) samples apart, not between "
+         "two neighbouring samples (those catch the rocking of the torso, not its progress).", one_sample),
+        ("`window` is in seconds: compare samples round(window / dt) apart, and divide by the window's seconds.",
+         window_in_samples),
+        ("take the size of each window's displacement (abs): a gait that walks backwards has negative ones.",
+         signed_top),
+    ]
+
+
+def _as_three(result):
+    if result is None:
+        return None, "distance_and_speed returned None: did you forget the `return`?"
+    try:
+        values = np.asarray(result, dtype=float)
+    except (TypeError, ValueError):
+        values = None
+    if values is None or values.shape != (3,):
+        return None, f"distance_and_speed should return three numbers (distance, speed, top speed); got {result!r}."
+    return values, None
+
+
+def _path_body(fn):
+    def body(report):
+        for what, x, dt in _path_cases():
+            got, problem = _as_three(fn(x.copy(), dt))
+            if problem:
+                return report.fail(problem)
+            expected = np.array(_reference_distance_and_speed(x, dt))
+            if np.allclose(got, expected, rtol=1e-9, atol=1e-12):
+                continue
+            for message, mistaken in _path_mistakes():
+                if np.allclose(got, np.array(mistaken(x, dt), dtype=float), rtol=1e-9, atol=1e-12):
+                    return report.fail(f"{what}: {message}")
+            return report.fail(f"{what}: expected (distance, speed, top speed) = {np.round(expected, 4).tolist()}, "
+                               f"got {np.round(got, 4).tolist()}.")
+        report.expect(True, "it gives the distance, the mean speed and the fastest second of made-up paths "
+                            "(backwards, rocking, a burst; at 60 and 120 Hz).", "")
+    return body
+
+
+def check_distance_and_speed(distance_and_speed) -> bool:
+    """The student's distance and speeds on made-up torso paths whose answer is known."""
+    return check_function("distance_and_speed", distance_and_speed, PATH_SIGNATURE, _path_body)
+
+
+def check_distance_and_speed_on_a_run(distance_and_speed) -> bool:
+    """The student's distance and speeds of a real 2D rollout's torso (3 s of the Trot), and another window."""
+    from quadlib.worlds.world2d import World2D
+
+    def make_body(fn):
+        def body(report):
+            run = World2D().rollout("trot", steps=920, sample_every=2)
+            x, dt = run.base_position[:, 0], run.sample_every * run.dt
+            for window in (1.0, 0.5):
+                got, problem = _as_three(fn(x.copy(), dt, window))
+                expected = np.array(_reference_distance_and_speed(x, dt, window))
+                if problem or not np.allclose(got, expected, rtol=1e-9):
+                    return report.fail(problem or f"on 3 s of the Trot with window={window} s: expected "
+                                       f"{np.round(expected, 4).tolist()}, got {np.round(got, 4).tolist()}.")
+            report.expect(True, "on 3 s of the Trot it gives the reference's numbers, for 1 s and 0.5 s windows.", "")
+        return body
+
+    return check_function("distance_and_speed on a run", distance_and_speed, PATH_SIGNATURE, make_body)
+
+
+def use_distance_and_speed(distance_and_speed):
+    return yours_or_reference("distance_and_speed", distance_and_speed, _reference_distance_and_speed,
+                              check_distance_and_speed)

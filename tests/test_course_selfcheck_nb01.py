@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from quadlib import Gait, load_gait
 from quadlib.course.selfcheck import nb01
 
 
@@ -194,3 +195,48 @@ def test_legs_without_their_steps_are_asked_for_pairs(capsys):
 def test_the_firing_order_fallback_picks_the_reference_for_an_unfinished_stub():
     assert nb01.use_firing_order(unfinished) is nb01._reference_firing_order
     assert nb01.use_firing_order(right_firing_order) is right_firing_order
+
+
+# -- the left-right mirror of a gait ---------------------------------------------------------------------
+def right_mirror(gait):
+    legs = gait.triplets.reshape(4, 2, 3)  # LH, LF, RH, RF; hip and knee
+    return Gait(np.concatenate([gait.genes[:2], legs[[2, 3, 0, 1]].ravel()]), name="mirrored")
+
+
+def test_a_right_mirror_passes_the_public_and_the_random_checks():
+    assert nb01.check_mirror_gait(right_mirror) is True
+    assert nb01.check_mirror_gait_random(right_mirror) is True
+
+
+def test_a_mirror_of_the_hips_alone_is_told_the_knees_go_with_them(capsys):
+    def hips_only(gait):
+        triplets = gait.triplets.copy()
+        triplets[[0, 2, 4, 6]] = gait.triplets[[4, 6, 0, 2]]
+        return Gait(np.concatenate([gait.genes[:2], triplets.ravel()]))
+
+    assert nb01.check_mirror_gait_random(hips_only) is False
+    assert "you swapped only the hips" in problems(capsys)[0]
+
+
+def test_the_mirror_of_the_mirror_is_the_gait():
+    trot = load_gait("trot")
+    assert np.array_equal(nb01._reference_mirror_gait(nb01._reference_mirror_gait(trot)).genes, trot.genes)
+
+
+@pytest.mark.parametrize("legs, start", [([1, 0, 3, 2], "you swapped the front and hind legs"),
+                                         ([0, 1, 2, 3], "you returned the gait unchanged")])
+def test_the_usual_mirror_mistakes_are_named(capsys, legs, start):
+    def wrong(gait):
+        return Gait(np.concatenate([gait.genes[:2], gait.triplets.reshape(4, 2, 3)[legs].ravel()]))
+
+    assert nb01.check_mirror_gait(wrong) is False
+    assert start in problems(capsys)[0]
+
+
+def test_a_mirror_that_drops_the_force_is_told_to_keep_it(capsys):
+    assert nb01.check_mirror_gait(lambda gait: right_mirror(gait).with_gene("force", 1.0)) is False
+    assert "keep the frequency and the force" in problems(capsys)[0]
+
+
+def test_the_mirror_fallback_picks_the_reference_for_an_unfinished_stub():
+    assert nb01.use_mirror_gait(unfinished) is nb01._reference_mirror_gait

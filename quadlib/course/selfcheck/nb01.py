@@ -17,6 +17,9 @@ which four leg phases fire the legs, with the step of each leg's first peak afte
 Exercise 4 (``check_gait_phases``): the 8 joint phases of a named gait (pronk, pace,
 trot, bound, walk), checked by the relations between the legs, not by one answer.
 
+Exercise 5 (``check_mirror_gait``): the left-right mirror of a gait (each left leg's two
+triplets swapped with the right leg's of the same end), on the four paper gaits.
+
 Each ``use_...`` gives the cells below an exercise the student's function once it
 passes its check, else the reference (``quadlib.course.selfcheck.yours_or_reference``).
 """
@@ -27,7 +30,7 @@ import math
 
 import numpy as np
 
-from quadlib.gait import JOINT_NAMES, LEGS, PAPER_GAITS, load_gait
+from quadlib.gait import JOINT_NAMES, LEGS, PAPER_GAITS, Gait, GaitError, load_gait
 from quadlib.course.selfcheck import check_function, yours_or_reference
 
 # library names that solve one of the notebook's exercises: the notebook's cells never mention them
@@ -476,3 +479,83 @@ def check_firing_order_random(firing_order, count: int = 40, seed: int = 1) -> b
 
 def use_firing_order(firing_order):
     return yours_or_reference("firing_order", firing_order, _reference_firing_order, check_firing_order)
+
+
+# -- exercise 5: the left-right mirror of a gait -----------------------------------------------------------
+MIRROR_SIGNATURE = "mirror_gait(gait)"
+LEFT_RIGHT = [JOINT_NAMES.index(name.replace("L", "R", 1) if name[0] == "L" else name.replace("R", "L", 1))
+              for name in JOINT_NAMES]  # per joint, the index of its mirror joint: LH-prox <-> RH-prox, ...
+
+
+def _reference_mirror_gait(gait):
+    """The gait with each left leg's triplets swapped with the right leg's of the same end (LH <-> RH, LF <-> RF)."""
+    triplets = gait.triplets[LEFT_RIGHT]
+    return Gait(np.concatenate([gait.genes[:2], triplets.ravel()]), name=f"{gait.name} mirrored")
+
+
+def _swapped(gait, order):
+    return np.concatenate([gait.genes[:2], gait.triplets[order].ravel()])
+
+
+def _mirror_mistakes():
+    """(message, the genes a function with that mistake returns) for the usual mistakes."""
+    front_hind = [JOINT_NAMES.index(n[0] + {"H": "F", "F": "H"}[n[1]] + n[2:]) for n in JOINT_NAMES]
+    hips_only = [LEFT_RIGHT[j] if JOINT_NAMES[j].endswith("prox") else j for j in range(len(JOINT_NAMES))]
+    return [
+        ("you swapped the front and hind legs (LH <-> LF): the mirror swaps LEFT and RIGHT, LH <-> RH and LF <-> RF.",
+         lambda g: _swapped(g, front_hind)),
+        ("you swapped only the hips: each leg's knee (dist) goes with its hip (prox).", lambda g: _swapped(g, hips_only)),
+        ("you reversed the 8 joints: that swaps LH with RF and makes knees of hips; swap LH with RH and LF with RF, "
+         "hip with hip and knee with knee.", lambda g: _swapped(g, list(range(len(JOINT_NAMES)))[::-1])),
+        ("you returned the gait unchanged.", lambda g: np.asarray(g.genes, dtype=float)),
+    ]
+
+
+def _mirror_body(fn, gaits, what):
+    def body(report):
+        for name, gait in gaits:
+            result = fn(gait)
+            if result is None:
+                return report.fail("mirror_gait returned None: did you forget the `return`?")
+            try:
+                genes = np.asarray(result if isinstance(result, Gait) else Gait(result), dtype=float)
+            except (GaitError, TypeError, ValueError) as exc:
+                return report.fail(f"mirror_gait should return a Gait (e.g. Gait(genes, name=...)); got "
+                                   f"{type(result).__name__}: {exc}")
+            expected = np.asarray(_reference_mirror_gait(gait), dtype=float)
+            if np.array_equal(genes, expected):
+                continue
+            if not np.array_equal(genes[:2], expected[:2]):
+                return report.fail(f"{name}: keep the frequency and the force (the first two genes): a mirror moves "
+                                   "only the legs.")
+            for message, mistaken in _mirror_mistakes():
+                if np.array_equal(genes, mistaken(gait)):
+                    return report.fail(f"{name}: {message}")
+            wrong = [JOINT_NAMES[j] for j in range(len(JOINT_NAMES))
+                     if not np.array_equal(genes[2 + 3 * j:5 + 3 * j], expected[2 + 3 * j:5 + 3 * j])]
+            return report.fail(f"{name}: the joints {', '.join(wrong)} should have the triplets of their mirror joints "
+                               f"({', '.join(JOINT_NAMES[LEFT_RIGHT[JOINT_NAMES.index(w)]] for w in wrong)}).")
+        report.expect(True, what, "")
+    return body
+
+
+def check_mirror_gait(mirror_gait) -> bool:
+    """``mirror_gait(gait)``: the gait with the left and right legs' triplets swapped, on the paper's gaits."""
+    gaits = [(name, load_gait(name)) for name in PAPER_GAITS]
+    what = f"it mirrors the {len(PAPER_GAITS)} paper gaits, LH <-> RH and LF <-> RF, hips and knees."
+    return check_function("mirror_gait", mirror_gait, MIRROR_SIGNATURE, lambda fn: _mirror_body(fn, gaits, what))
+
+
+def check_mirror_gait_random(mirror_gait, count: int = 20, seed: int = 2) -> bool:
+    """The same on ``count`` random gaits (seeded), where every joint differs from every other."""
+    rng = np.random.default_rng(seed)
+    gaits = [(f"random gait {k + 1}", Gait(np.concatenate([rng.uniform(0.02, 1.0, 1), rng.uniform(0.5, 5.0, 1),
+                                                           rng.uniform([0, -25, 0], [25, 25, 360], (8, 3)).ravel()])))
+             for k in range(count)]
+    what = f"it mirrors {count} random gaits."
+    return check_function("mirror_gait, random gaits", mirror_gait, MIRROR_SIGNATURE,
+                          lambda fn: _mirror_body(fn, gaits, what))
+
+
+def use_mirror_gait(mirror_gait):
+    return yours_or_reference("mirror_gait", mirror_gait, _reference_mirror_gait, check_mirror_gait)

@@ -9,6 +9,7 @@ few long single-process computations named in ``LONG_FIXTURES`` and ``LONG_TESTS
 
 import inspect
 import os
+import signal
 import re
 from collections import defaultdict
 
@@ -106,3 +107,15 @@ def pytest_terminal_summary(terminalreporter):
     for path, seconds in sorted(_notebook_seconds.items()):
         flag = "  OVER BUDGET" if seconds > NOTEBOOK_BUDGET_S else ""
         terminalreporter.write_line(f"{seconds:7.1f} s  {path}{flag}")
+
+
+def pytest_runtest_setup(item):
+    """Every test starts with Python's own Ctrl-C handler in place.
+
+    Something run in the test process before (otter-grader's in-process grading of the course's
+    editions, say) can leave SIGINT ignored; processes started later inherit an ignored SIGINT, and
+    the tests that press Ctrl-C on a child (tests/test_evolution_interrupts.py,
+    tests/test_evaluator_workers.py) would see it do nothing.
+    """
+    if signal.getsignal(signal.SIGINT) is not signal.default_int_handler:
+        signal.signal(signal.SIGINT, signal.default_int_handler)

@@ -187,23 +187,17 @@ class World3D:
         gait = as_gait(gait)
         rows = self._control_rows(gait, steps)
         self._reset(visuals=False)
-        client, body = self._client, self.body
-        forces = [gait.force] * N_JOINTS
-        control, step = p.setJointMotorControlArray, p.stepSimulation
-        mode, joints = p.POSITION_CONTROL, _URDF_JOINTS
-        for row in rows:
-            control(body, joints, mode, targetPositions=row, forces=forces, physicsClientId=client)
-            step(physicsClientId=client)
-        return np.array(p.getBasePositionAndOrientation(body, physicsClientId=client)[0])
+        self._drive(rows, gait.force)
+        return self._torso()
 
     def final_position_screened(self, gait, steps: int, check_step: int, keep) -> tuple[np.ndarray, int]:
         """``final_position`` with one look on the way: at ``check_step`` (steps done, settle included)
         ``keep(position)`` decides whether the run goes on to ``steps``.
 
-        Returns (the torso's (x, y, z) where the run stopped, m; the steps run). The loop is
-        ``final_position``'s, step for step, and reading the position changes nothing, so a
-        run that goes on ends at the same bits (tested); one that stops holds exactly the
-        first ``check_step`` steps of the full run.
+        Returns (the torso's (x, y, z) where the run stopped, m; the steps run). The steps are
+        ``final_position``'s, in two stretches (``_drive``), and reading the position changes
+        nothing, so a run that goes on ends at the same bits (tested); one that stops holds
+        exactly the first ``check_step`` steps of the full run.
         """
         gait = as_gait(gait)
         rows = self._control_rows(gait, steps)
@@ -212,18 +206,26 @@ class World3D:
             raise PhysicsError(f"check_step must lie after the settle ({self.settle_steps}) and before "
                                f"steps ({steps}), got {check_step!r}")
         self._reset(visuals=False)
+        self._drive(rows[:look], gait.force)
+        position = self._torso()
+        if not keep(position):
+            return position, int(check_step)
+        self._drive(rows[look:], gait.force)
+        return self._torso(), int(steps)
+
+    def _drive(self, rows, force: float) -> None:
+        """Step the world once per row of joint targets (rad), every motor held to ``force`` N*m."""
         client, body = self._client, self.body
-        forces = [gait.force] * N_JOINTS
-        control, step, where = p.setJointMotorControlArray, p.stepSimulation, p.getBasePositionAndOrientation
+        forces = [force] * N_JOINTS
+        control, step = p.setJointMotorControlArray, p.stepSimulation
         mode, joints = p.POSITION_CONTROL, _URDF_JOINTS
-        for t, row in enumerate(rows):
+        for row in rows:
             control(body, joints, mode, targetPositions=row, forces=forces, physicsClientId=client)
             step(physicsClientId=client)
-            if t + 1 == look:
-                position = np.array(where(body, physicsClientId=client)[0])
-                if not keep(position):
-                    return position, int(check_step)
-        return np.array(where(body, physicsClientId=client)[0]), int(steps)
+
+    def _torso(self) -> np.ndarray:
+        """The torso's (x, y, z) now, m."""
+        return np.array(p.getBasePositionAndOrientation(self.body, physicsClientId=self._client)[0])
 
     def rollout(self, gait, steps: int = EPISODE_STEPS, sample_every: int = 4,
                 frame_every: int | None = None, camera=None) -> Rollout:

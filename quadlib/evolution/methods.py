@@ -73,10 +73,10 @@ TROT_FITNESS = reference_fitness("trot")  # 9.0576..., |x| - |y| of the paper's 
 # -- the methods ``evolve(..., method=NAME)`` and ``quadlib evolve --method NAME`` run -------------------
 # Each is an optimiser with its settings (plain JSON, saved in the result); ``live`` also
 # evaluates through a ``screening.ScreenedEvaluator``. The paper's GA is the default.
-# live: no random immigrants (14 pairs fill the 28 places after the 2 elites), Gaussian mutation,
+# live: the paper's GA's shape (2 elites, 9 pairs, 10 random immigrants) with Gaussian mutation,
 # every rollout looked at after 400 of its 2500 steps and only the top 30% (by the batch before)
 # run to the end; measured one lever at a time in benchmarks/README.md ("Beat the Trot").
-LIVE_SETTINGS = {"population": 30, "elites": 2, "pairs": 14, "mutation": "gaussian", "mutation_rate": 0.1,
+LIVE_SETTINGS = {"population": 30, "elites": 2, "pairs": 9, "mutation": "gaussian", "mutation_rate": 0.1,
                  "check_step": 400, "keep_fraction": 0.3, "cache": True}
 EVOLVE_METHODS = {
     "paper-ga": ("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% per child",
@@ -86,7 +86,7 @@ EVOLVE_METHODS = {
                     {"population": 30, "elites": 2, "pairs": 9, "mutation": "gaussian", "mutation_rate": 0.1}),
     "cmaes": ("CMA-ES (the cma package), population 13, sigma0 0.25 of each gene's range",
               {"population": None, "sigma0": 0.25}),
-    "live": ("the recommended method for a live run: the GA with Gaussian mutation and no immigrants, a "
+    "live": ("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation, a "
              "fitness cache, and rollouts screened at step 400 (only the top 30% go on; every reported "
              "fitness is the full 2500-step one)", LIVE_SETTINGS),
 }

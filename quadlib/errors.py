@@ -42,6 +42,10 @@ class ResultError(QuadlibError, ValueError):
     """A saved file that cannot be read as what it was given as; the message names the file and why."""
 
 
+class MissingResultError(ResultError, FileNotFoundError):
+    """A saved result that is not there: the message names the path, or the shipped names to choose from."""
+
+
 class CheckpointError(ResultError):
     """A checkpoint that cannot be read or does not match the run asking for it."""
 

@@ -39,14 +39,30 @@ def shipped_names(folder: str, suffix: str = ".json") -> list[str]:
     return sorted(f.name[: -len(suffix)] for f in root.iterdir() if f.name.endswith(suffix))
 
 
-def saved_json_text(name_or_path, folder: str) -> str | None:
-    """The text of ``name_or_path`` if it is an existing ``.json`` file, else of the shipped
-    ``data/<folder>/<stem>.json``; None if neither exists (the caller names what is missing)."""
+def saved_file(name_or_path, folder: str, what: str = "saved result", prefix: str = "", hint: str = "") -> Path:
+    """Where a saved result is: the one rule of every ``load_...`` in quadlib.
+
+    - an existing file (or folder) is itself;
+    - a path that does not exist (a name ending in ``.json``, or with a folder in it) is a
+      ``MissingResultError`` naming it;
+    - a bare name is ``data/<folder>/<prefix><name>.json`` as shipped with the package; an
+      unknown one is a ``MissingResultError`` listing the names shipped there.
+
+    ``what`` names the kind of result in the message, ``hint`` is added to it (e.g. how to make one).
+    """
+    from quadlib.errors import MissingResultError
+
     path = Path(name_or_path)
-    if path.suffix == ".json" and path.exists():
-        return read_text(path, "result file")
-    ref = shipped(folder, f"{path.stem}.json")
-    return ref.read_text() if ref.is_file() else None
+    if path.exists():
+        return path
+    if path.suffix == ".json" or len(path.parts) != 1:
+        raise MissingResultError(f"no {what} at {path}{hint}")
+    ref = shipped(folder, f"{prefix}{path.name}.json")
+    if not ref.is_file():
+        names = [n[len(prefix):] for n in shipped_names(folder) if n.startswith(prefix)]
+        raise MissingResultError(f"no {what} {str(name_or_path)!r}: neither a file nor a name shipped in "
+                                 f"data/{folder}/ (shipped: {', '.join(names) or 'none'}){hint}")
+    return Path(str(ref))
 
 
 def read_text(path, what: str = "file") -> str:

@@ -43,7 +43,7 @@ from quadlib.evolution.evaluators import Evaluator, make_evaluator
 from quadlib.evolution.ga import GeneticAlgorithm
 from quadlib.evolution.history import elapsed_before, evaluations_done, upgrade_history
 from quadlib.evolution.methods import first_reached, method_optimizer, plan_method, record_costs
-from quadlib.io import read_json, write_json_atomic
+from quadlib.io import read_json, saved_file, write_json_atomic
 from quadlib.worlds.spec import WorldSpec
 
 
@@ -247,17 +247,6 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
 
 
 def load_result(name_or_path) -> EvolutionResult:
-    """A saved run: a JSON file, or the name of one shipped in ``data/evolved/`` (e.g. "paper_ga_trot_seed1")."""
-    path = Path(name_or_path)
-    if path.suffix == ".json" or path.exists():
-        if not path.exists():
-            raise FileNotFoundError(f"no evolution result at {path}")
-        return EvolutionResult.load(path)
-    from importlib import resources
-    shipped = resources.files("quadlib.data").joinpath("evolved")
-    target = shipped.joinpath(f"{name_or_path}.json")
-    if not target.is_file():
-        names = sorted(f.name[:-5] for f in shipped.iterdir() if f.name.endswith(".json")) if shipped.is_dir() else []
-        raise FileNotFoundError(f"no shipped evolution result {name_or_path!r}; shipped: {', '.join(names) or 'none'}")
-    with resources.as_file(target) as real:
-        return EvolutionResult.load(real)
+    """A saved run: a JSON file, or the name of one shipped in ``data/evolved/`` (e.g. "paper_ga_trot_seed1");
+    found by ``quadlib.io.saved_file``'s rule."""
+    return EvolutionResult.load(saved_file(name_or_path, "evolved", "evolution result"))

@@ -21,10 +21,8 @@ Command line (writes the JSON that notebook 03 loads)::
 
 from __future__ import annotations
 
-import json
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 
@@ -32,7 +30,7 @@ from quadlib.bounds import GeneBounds
 from quadlib.errors import ConfigError
 from quadlib.evolution import GAConfig, Limits, RandomSearch, Run, WorldSpec, drive, make_evaluator
 from quadlib.evolution.methods import at_equal_evaluations
-from quadlib.io import json_float, saved_json_text
+from quadlib.io import json_float, read_json, saved_file
 
 
 def random_search(evaluator, bounds: GeneBounds, evaluations: int, seed) -> Run:
@@ -143,9 +141,4 @@ def load_comparison(name_or_path) -> dict:
 
     E.g. ``load_comparison("nb03_ga_vs_random_2d")``, notebook 03's.
     """
-    text = saved_json_text(name_or_path, "results")
-    if text is None:
-        path = Path(name_or_path)
-        raise FileNotFoundError(f"no saved comparison {name_or_path!r} (looked for {path} and "
-                                f"data/results/{path.stem}.json)")
-    return json.loads(text)
+    return read_json(saved_file(name_or_path, "results", "saved comparison"), "saved comparison")

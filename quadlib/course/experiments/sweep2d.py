@@ -23,9 +23,9 @@ from pathlib import Path
 import numpy as np
 
 from quadlib.evolution.evaluators import make_evaluator
-from quadlib.errors import ConfigError, ResultError
+from quadlib.errors import ConfigError
 from quadlib.gait import Gait, as_gait, gene_index
-from quadlib.io import saved_json_text
+from quadlib.io import read_json, saved_file
 from quadlib.worlds.episode import EPISODE_STEPS, TIME_STEP
 from quadlib.worlds.world2d import World2D
 
@@ -85,11 +85,7 @@ class Sweep:
 
 def load_sweep(name_or_path) -> Sweep:
     """A saved sweep: a file path, or the name of one shipped in ``data/results`` (e.g. ``"nb02_sweep_trot"``)."""
-    text = saved_json_text(name_or_path, "results")
-    if text is None:
-        path = Path(name_or_path)
-        raise ResultError(f"no saved sweep {name_or_path!r} (looked for {path} and data/results/{path.stem}.json)")
-    return Sweep.from_dict(json.loads(text))
+    return Sweep.from_dict(read_json(saved_file(name_or_path, "results", "saved sweep"), "saved sweep"))
 
 
 def _grid(values, label: str) -> np.ndarray:

@@ -12,7 +12,7 @@ import platform
 from importlib import resources
 from pathlib import Path
 
-from quadlib.io import read_json
+from quadlib.io import read_json, saved_file
 
 EXPERIMENTS = ("coevolve", "compare", "robust", "fidelity")
 
@@ -25,12 +25,11 @@ def result_path(name: str) -> Path:
 
 
 def load_result(name_or_path) -> dict:
-    """A saved result: by experiment name (``"compare"``) or by file path."""
-    path = result_path(name_or_path) if name_or_path in EXPERIMENTS else Path(name_or_path)
-    if not path.is_file() and not path.is_dir():
-        raise FileNotFoundError(f"no saved result at {path}: make it with `quadlib beyond "
-                                f"{name_or_path if name_or_path in EXPERIMENTS else '<experiment>'} --out {path}`")
-    return read_json(path, "experiment result")
+    """A saved result: by experiment name (``"compare"``) or by file path (``quadlib.io.saved_file``'s rule)."""
+    name = str(name_or_path)
+    hint = f": make it with `quadlib beyond {name if name in EXPERIMENTS else '<experiment>'} --out PATH`"
+    return read_json(saved_file(name_or_path, "results", "experiment result", prefix="beyond_", hint=hint),
+                     "experiment result")
 
 
 def machine() -> dict:

@@ -2,7 +2,7 @@
 
 - ``shipped(folder, name)``: a file shipped in ``quadlib.data`` (the repo's ``data/``), in an
   editable install or a wheel.
-- ``saved_json_text(name_or_path, folder)``: "a ``.json`` path, or the name of a shipped result".
+- ``saved_file(name_or_path, folder, what)``: where a saved result is (a file, or a name shipped in ``data/<folder>/``): the one rule of every loader.
 - ``read_json(path, what)``: a JSON file, or a ``ResultError`` that names the file and what is wrong
   (missing, a folder, empty, not UTF-8 text, not JSON) -- never a traceback.
 - ``write_json_atomic(path, data)``: via a temporary file and ``os.replace``: a reader (or a crash)

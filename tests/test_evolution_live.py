@@ -200,3 +200,16 @@ def test_the_race_table_counts_passes_within_the_budget_and_takes_the_median_ove
     assert row["median_episodes"] == float("inf")  # 2 of 4 passed: the median lies beyond the budget
     assert row["episodes"] == (100, 300) and row["quiet_s"] == (20.0, 60.0) and row["within_180_quiet_s"] == 2
     assert race_row("m", [_race(100), _race(300), _race(None)])["median_quiet_s"] == 60.0
+    assert row["within_180_wall_s"] == 0 and race_row("m", [_race(50), _race(61)])["within_180_wall_s"] == 1
+
+
+def test_a_saved_run_that_is_the_start_of_a_race_is_that_race_and_not_one_more_run():
+    from quadlib.course.experiments.live import paper_ga_reach
+    from quadlib.evolution.run import load_result
+    same = load_result("paper_ga_trot_seed1")  # the race of seed 1 is this run, continued
+    same.extras.update(budget_episodes=1132, reached=None)
+    sentence = paper_ga_reach({"paper-ga": [same]})
+    assert " in 0 of 1 race from scratch " in sentence and "same run as the race of seed 1" in sentence
+    other = load_result("gaussian_ga_trot_seed1")  # same seed, another GA: a different run
+    other.extras.update(budget_episodes=1132, reached=None)
+    assert " in 0 of 2 runs: 1 race from scratch " in paper_ga_reach({"paper-ga": [other]})

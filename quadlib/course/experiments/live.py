@@ -115,22 +115,25 @@ def _median(values) -> float:
 
 def race_row(method: str, runs: list[EvolutionResult]) -> dict:
     """One method's distribution: runs, passed, and (over the runs that passed) median and range of the
-    wall seconds, episodes and quiet-equivalent seconds (episodes / the quiet rate); the load seen."""
+    wall seconds, episodes and quiet-equivalent seconds (episodes / the quiet rate); the load seen; the
+    shortest and longest run (wall s, whether it passed or ran out of budget)."""
     passed = [r for r in runs if _passed(r)]
     wall = [r.extras["reached"]["elapsed_s"] for r in passed]
     episodes = [r.extras["reached"]["episodes"] for r in passed]
     quiet = [e / r.extras["quiet_rate"] for e, r in zip(episodes, passed)]
     loads = [x for r in runs for x in (r.extras.get("load_before"), r.extras.get("load_after")) if x is not None]
+    ran = [r.history[-1]["elapsed_s"] for r in runs if r.history and r.history[-1].get("elapsed_s") is not None]
     over = len(runs) - len(passed)  # runs that did not pass count as longer than any that did
     return {"method": method, "runs": len(runs), "passed": len(passed),
             "median_wall_s": _median(wall + [float("inf")] * over), "wall_s": (min(wall), max(wall)) if wall else None,
             "median_episodes": _median(episodes + [float("inf")] * over),
             "episodes": (min(episodes), max(episodes)) if episodes else None,
             "median_quiet_s": _median(quiet + [float("inf")] * over), "quiet_s": (min(quiet), max(quiet)) if quiet else None,
-            "within_180_quiet_s": sum(q <= 180 for q in quiet),
+            "within_180_quiet_s": sum(q <= 180 for q in quiet), "within_180_wall_s": sum(w <= 180 for w in wall),
             "median_best": _median([r.best_fitness for r in runs]),
             "best": (min(r.best_fitness for r in runs), max(r.best_fitness for r in runs)) if runs else None, "load": (min(loads), max(loads)) if loads else None,
-            "budget_episodes": runs[0].extras.get("budget_episodes") if runs else None}
+            "budget_episodes": runs[0].extras.get("budget_episodes") if runs else None,
+            "run_wall_s": (min(ran), max(ran)) if ran else None}
 
 
 def race_table(runs: dict | None = None) -> list[dict]:
@@ -150,19 +153,31 @@ def _value(x, digits: int = 0) -> str:
 def print_tables(runs: dict | None = None, stream=sys.stdout) -> None:
     """The table of benchmarks/README.md (markdown), one row per saved method."""
     print("| method | seeds | passed the Trot | median (range) wall s | median (range) episodes | "
-          "median (range) quiet-equivalent s | within 180 quiet s | best at the end: median (range) | "
+          "median (range) quiet-equivalent s | within 180 s: wall, quiet | best at the end: median (range) | "
           "budget, episodes | load average |", file=stream)
     print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |", file=stream)
     for row in race_table(runs):
         print(f"| {row['method']} | {row['runs']} | {row['passed']} | {_value(row['median_wall_s'])} "
               f"({_span(row['wall_s'])}) | {_value(row['median_episodes'])} ({_span(row['episodes'])}) | "
-              f"{_value(row['median_quiet_s'])} ({_span(row['quiet_s'])}) | {row['within_180_quiet_s']} | "
+              f"{_value(row['median_quiet_s'])} ({_span(row['quiet_s'])}) | {row['within_180_wall_s']}, "
+              f"{row['within_180_quiet_s']} | "
               f"{_value(row['median_best'], 2)} ({_span(row['best'], 2)}) | {row['budget_episodes']} | "
               f"{_span(row['load'], 1)} |", file=stream)
 
 
+def _is_prefix(short: EvolutionResult, long: EvolutionResult) -> bool:
+    """Whether ``short``'s generations are ``long``'s first ones (same seed, same bests)."""
+    n = len(short.history)
+    return (short.config.get("seed") == long.config.get("seed") and len(long.history) >= n
+            and short.best_curve == long.best_curve[:n])
+
+
 def paper_ga_reach(runs: dict | None = None) -> str:
-    """How often the paper's own GA reaches its own Trot: its saved races and its saved long run, in one sentence."""
+    """How often the paper's own GA reaches its own Trot: its saved races and its saved long run, in one sentence.
+
+    A saved run that is the start of one of the races (the same seed: the GA is deterministic)
+    is that race, not another one, and is not counted twice.
+    """
     races = (saved_runs() if runs is None else runs).get("paper-ga", [])
     long_run = load_result("paper_ga_trot_seed1")
     best = max(r["best_fitness"] for r in long_run.history if r["best_fitness"] is not None)
@@ -172,8 +187,17 @@ def paper_ga_reach(runs: dict | None = None) -> str:
         return (f"The paper's GA reached its own Trot ({TROT_FITNESS:.3f}) in 0 of 1 runs: {long_text}; "
                 "no race of it from scratch is saved under data/live yet.")
     budget = races[0].extras.get("budget_episodes")
+    took = race_row("paper-ga", races)["run_wall_s"]
+    took = "" if took is None else f"; they took {took[0]:.0f} to {took[1]:.0f} s on 2 workers"
     bests = ", ".join(f"{r.best_fitness:.2f}" for r in races)
-    passed = sum(_passed(r) for r in races) + int(best > TROT_FITNESS)
-    return (f"The paper's GA reached its own Trot ({TROT_FITNESS:.3f}) in {passed} of {len(races) + 1} runs: "
-            f"{len(races)} races from scratch of {budget} evaluations each (300 quiet-equivalent seconds; best "
-            f"reached {bests}), and {long_text}.")
+    same = next((r for r in races if _is_prefix(long_run, r) or _is_prefix(r, long_run)), None)
+    passed = sum(_passed(r) for r in races)
+    if same is None:
+        passed += int(best > TROT_FITNESS)
+        return (f"The paper's GA reached its own Trot ({TROT_FITNESS:.3f}) in {passed} of {len(races) + 1} runs: "
+                f"{len(races)} race{'s' * (len(races) != 1)} from scratch of at most {budget} evaluations each{took} (best "
+                f"reached {bests}), and {long_text}.")
+    return (f"The paper's GA reached its own Trot ({TROT_FITNESS:.3f}) in {passed} of {len(races)} race{'s' * (len(races) != 1)} from "
+            f"scratch of at most {budget} evaluations each{took} (best reached {bests}); {long_text}, and is the "
+            f"same run as the race of seed {same.config.get('seed')}, stopped "
+            f"{'earlier' if len(long_run.history) <= len(same.history) else 'later'}.")

@@ -132,12 +132,14 @@ def main(argv=None) -> int:
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)
         return 0
-    from quadlib.course.experiments.live import paper_ga_reach, print_levers, print_tables, saved_runs
+    from quadlib.course.experiments.live import paper_ga_reach, print_frontier, print_levers, print_tables, saved_runs
     if args.what == "levers":
         print_levers()
         return 0
     if args.what == "table":
         print_tables()
+        print("\nthe best reached by wall time:\n")
+        print_frontier()
         print("\nlevers of live (data/live/levers/):\n")
         print_tables(saved_runs("live/levers"))
     else:

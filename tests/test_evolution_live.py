@@ -213,3 +213,19 @@ def test_a_saved_run_that_is_the_start_of_a_race_is_that_race_and_not_one_more_r
     other = load_result("gaussian_ga_trot_seed1")  # same seed, another GA: a different run
     other.extras.update(budget_episodes=1132, reached=None)
     assert " in 0 of 2 runs: 1 race from scratch " in paper_ga_reach({"paper-ga": [other]})
+
+
+def test_the_frontier_is_the_best_reached_by_each_wall_time_over_the_seeds():
+    import io
+    from quadlib.course.experiments.live import best_within, print_frontier
+    from quadlib.evolution.run import EvolutionResult
+
+    def run(*rows):
+        return EvolutionResult(history=[{"generation": g, "best_fitness": b, "elapsed_s": t, "evaluations": 30}
+                                        for g, (t, b) in enumerate(rows)], best_genome=[], best_fitness=rows[-1][1],
+                              config={})
+    slow, fast = run((70, 1.0), (130, 2.0)), run((10, 3.0), (50, 5.0), (200, 6.0))
+    assert best_within(slow, 60) is None and best_within(slow, 120) == 1.0 and best_within(fast, 300) == 6.0
+    out = io.StringIO()
+    print_frontier({"m": [slow, fast]}, seconds=(60, 180), stream=out)
+    assert out.getvalue().splitlines()[-1] == "| m | 2 | 5.00 (5.00-5.00) | 3.50 (2.00-5.00) |"

@@ -9,7 +9,8 @@
 - ``saved_runs()``: the runs saved under ``data/live/`` (``benchmarks/bench_live.py``), per method;
   ``success_rate(method)``: the share of them that passed the Trot within their budget;
   ``race_table()``: one row per method (runs, passed, median and range of seconds and episodes).
-- ``print_tables()`` / ``paper_ga_reach()``: the tables and the sentence of benchmarks/README.md.
+- ``print_tables()`` / ``print_frontier()`` / ``paper_ga_reach()``: the tables and the sentence of
+  benchmarks/README.md (``print_frontier``: the best reached after 60, 120, 180 and 300 s of wall time).
 """
 
 from __future__ import annotations
@@ -91,6 +92,31 @@ def best_at(result: EvolutionResult, episodes: float) -> float | None:
     bests = [r["best_fitness"] for r in result.history
              if r.get("episodes", r["evaluations"]) <= episodes and r["best_fitness"] is not None]
     return max(bests) if bests else None
+
+
+def best_within(result: EvolutionResult, seconds: float) -> float | None:
+    """The best fitness a run had reached after ``seconds`` of wall time (its rows' ``elapsed_s``; whole
+    generations only); None if its first generation took longer."""
+    bests = [r["best_fitness"] for r in result.history
+             if r.get("elapsed_s") is not None and r["elapsed_s"] <= seconds and r["best_fitness"] is not None]
+    return max(bests) if bests else None
+
+
+def print_frontier(runs: dict | None = None, seconds=(60, 120, 180, 300), stream=sys.stdout) -> None:
+    """The best reached by wall time, per method: median (range) over its saved races (markdown).
+
+    A race that had stopped (passed the Trot, or its budget spent) before a time keeps its last best
+    there; "-" where a run's first generation took longer.
+    """
+    runs = saved_runs() if runs is None else runs
+    print("| method | seeds | " + " | ".join(f"best after {t} s: median (range)" for t in seconds) + " |", file=stream)
+    print("| --- | ---: |" + " ---: |" * len(seconds), file=stream)
+    for method, results in runs.items():
+        cells = []
+        for t in seconds:
+            values = [v for v in (best_within(r, t) for r in results) if v is not None]
+            cells.append(f"{_median(values):.2f} ({min(values):.2f}-{max(values):.2f})" if values else "-")
+        print(f"| {method} | {len(results)} | " + " | ".join(cells) + " |", file=stream)
 
 
 def print_levers(budgets=(283, 566), stream=sys.stdout) -> None:

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from quadlib.errors import ResultError
+from quadlib.errors import MissingResultError, ResultError
 
 
 def shipped(folder: str, name: str):
@@ -50,7 +50,6 @@ def saved_file(name_or_path, folder: str, what: str = "saved result", prefix: st
 
     ``what`` names the kind of result in the message, ``hint`` is added to it (e.g. how to make one).
     """
-    from quadlib.errors import MissingResultError
 
     path = Path(name_or_path)
     if path.exists():

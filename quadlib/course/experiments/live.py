@@ -86,20 +86,23 @@ def success_rate(method: str) -> float:
     return sum(_passed(r) for r in runs) / len(runs)
 
 
+def _best_until(result: EvolutionResult, spent, limit: float) -> float | None:
+    """The best fitness of the rows whose ``spent(row)`` is at most ``limit`` (whole generations only)."""
+    bests = [r["best_fitness"] for r in result.history
+             if r["best_fitness"] is not None and (cost := spent(r)) is not None and cost <= limit]
+    return max(bests) if bests else None
+
+
 def best_at(result: EvolutionResult, episodes: float) -> float | None:
     """The best fitness a run had reached once it had spent ``episodes`` (its rows' ``episodes``, else
     ``evaluations``; whole generations only); None if its first generation cost more."""
-    bests = [r["best_fitness"] for r in result.history
-             if r.get("episodes", r["evaluations"]) <= episodes and r["best_fitness"] is not None]
-    return max(bests) if bests else None
+    return _best_until(result, lambda r: r.get("episodes", r["evaluations"]), episodes)
 
 
 def best_within(result: EvolutionResult, seconds: float) -> float | None:
     """The best fitness a run had reached after ``seconds`` of wall time (its rows' ``elapsed_s``; whole
     generations only); None if its first generation took longer."""
-    bests = [r["best_fitness"] for r in result.history
-             if r.get("elapsed_s") is not None and r["elapsed_s"] <= seconds and r["best_fitness"] is not None]
-    return max(bests) if bests else None
+    return _best_until(result, lambda r: r.get("elapsed_s"), seconds)
 
 
 def print_frontier(runs: dict | None = None, seconds=(60, 120, 180, 300), stream=sys.stdout) -> None:

@@ -32,12 +32,29 @@ def test_the_papers_arithmetic_passes_the_bit_for_bit_check():
     assert nb01.check_joint_target_exact(papers_arithmetic) is True
 
 
-def test_np_radians_is_close_but_not_bit_for_bit_and_is_told_why(capsys):
-    assert nb01.check_joint_target(with_np_radians) is True
-    capsys.readouterr()
+def test_np_radians_fails_the_public_check_which_names_it(capsys):
+    assert nb01.check_joint_target(with_np_radians) is False
+    (message,) = problems(capsys)
+    assert message.startswith("you converted with np.radians") and "degrees * math.pi / 180.0" in message
+
+
+def test_np_radians_fails_the_hidden_check_with_the_same_message(capsys):
     assert nb01.check_joint_target_exact(with_np_radians) is False
     (message,) = problems(capsys)
-    assert message.startswith("close, but not bit for bit") and "math.pi / 180.0" in message
+    assert message.startswith("you converted with np.radians")
+
+
+def test_another_rounding_order_is_told_the_papers_order(capsys):
+    def divided_first(t, a, o, p, f):
+        return o / 180 * math.pi + a / 180 * math.pi * np.sin(f * t + p / 180 * math.pi)
+
+    assert nb01.check_joint_target(divided_first) is False
+    assert problems(capsys)[0].startswith("close, but not bit for bit")
+
+
+def test_the_public_and_hidden_checks_agree_on_the_papers_arithmetic():
+    assert nb01.check_joint_target(papers_arithmetic) is True
+    assert nb01.check_joint_target_exact(papers_arithmetic) is True
 
 
 def test_a_wrong_target_is_sent_back_to_the_public_check_first(capsys):

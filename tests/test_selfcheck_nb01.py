@@ -9,7 +9,7 @@ from quadlib.course.selfcheck import nb01
 
 
 def right(t, max_angle, offset, phase, frequency):
-    return np.radians(offset) + np.radians(max_angle) * np.sin(frequency * t + np.radians(phase))
+    return np.sin(frequency * t + phase * math.pi / 180.0) * (max_angle * math.pi / 180.0) + offset * math.pi / 180.0
 
 
 def in_degrees(t, max_angle, offset, phase, frequency):
@@ -17,7 +17,7 @@ def in_degrees(t, max_angle, offset, phase, frequency):
 
 
 def scalar_only(t, max_angle, offset, phase, frequency):
-    return math.radians(offset) + math.radians(max_angle) * math.sin(frequency * t + math.radians(phase))
+    return math.sin(t * frequency + phase * math.pi / 180.0) * (max_angle * math.pi / 180.0) + offset * math.pi / 180.0
 
 
 def phase_not_converted(t, max_angle, offset, phase, frequency):
@@ -37,7 +37,7 @@ def test_a_right_function_passes(capsys):
 def test_degrees_instead_of_radians_is_named(capsys):
     assert nb01.check_joint_target(in_degrees) is False
     assert problems(capsys) == [nb01._mistakes()[0][0]]
-    assert nb01._mistakes()[0][0].startswith("you returned degrees: convert with np.radians")
+    assert nb01._mistakes()[0][0].startswith("you returned degrees: convert max_angle and offset with degrees * math.pi")
 
 
 def test_a_scalar_only_function_is_told_to_use_numpy(capsys):
@@ -68,7 +68,11 @@ def test_a_function_returning_one_value_for_many_times_is_not_vectorised(capsys)
 
 def test_an_unconverted_phase_is_named(capsys):
     assert nb01.check_joint_target(phase_not_converted) is False
-    assert problems(capsys) == ["the phase is in degrees too: use np.radians(phase) inside the sine."]
+    assert problems(capsys) == ["the phase is in degrees too: convert it (degrees * math.pi / 180.0) inside the sine."]
+
+
+def test_no_hint_recommends_np_radians_which_the_bit_for_bit_rule_rejects():
+    assert not [message for message, _ in nb01._mistakes() if "np.radians" in message]
 
 
 @pytest.mark.parametrize("index", range(len(nb01._mistakes())))

@@ -41,23 +41,31 @@ T = np.arange(0.0, 210.0, 7.0)  # steps since control started: 30 times over a f
 SIGNATURE = "joint_target(t, max_angle, offset, phase, frequency)"
 
 
+def _radians(degrees):
+    """The paper's conversion, in its order: degrees * math.pi / 180.0 (np.radians rounds differently)."""
+    return degrees * math.pi / 180.0
+
+
+CONVERT = "degrees * math.pi / 180.0"
+
+
 def _mistakes():
     """(message, what a function with that mistake returns) for the usual mistakes."""
-    rad = np.radians
+    rad = _radians
     return [
-        ("you returned degrees: convert with np.radians (max_angle and offset are in degrees, "
-         "and the target is in radians).",
+        ("you returned degrees: convert max_angle and offset with degrees * math.pi / 180.0 "
+         "(the target is in radians).",
          lambda t, a, o, p, f: o + a * np.sin(f * t + rad(p))),
-        ("the phase is in degrees too: use np.radians(phase) inside the sine.",
+        (f"the phase is in degrees too: convert it ({CONVERT}) inside the sine.",
          lambda t, a, o, p, f: rad(o) + rad(a) * np.sin(f * t + p)),
         ("nothing is converted: max_angle, offset and phase are all in degrees; "
-         "convert each with np.radians (the phase is in degrees too).",
+         f"convert each with {CONVERT}.",
          lambda t, a, o, p, f: o + a * np.sin(f * t + p)),
-        ("max_angle is in degrees too: multiply the sine by np.radians(max_angle).",
+        (f"max_angle is in degrees too: multiply the sine by max_angle * math.pi / 180.0.",
          lambda t, a, o, p, f: rad(o) + a * np.sin(f * t + rad(p))),
-        ("offset is in degrees too: add np.radians(offset).",
+        (f"offset is in degrees too: add offset * math.pi / 180.0.",
          lambda t, a, o, p, f: o + rad(a) * np.sin(f * t + rad(p))),
-        ("frequency is already in radians per step: use it as it is, without np.radians.",
+        ("frequency is already in radians per step: use it as it is, without converting it.",
          lambda t, a, o, p, f: rad(o) + rad(a) * np.sin(rad(f) * t + rad(p))),
         ("frequency is in radians per step, not cycles per step: no 2 * pi factor.",
          lambda t, a, o, p, f: rad(o) + rad(a) * np.sin(2 * np.pi * f * t + rad(p))),
@@ -71,6 +79,28 @@ def _mistakes():
         ("the phase is added, not subtracted: sin(frequency * t + phase).",
          lambda t, a, o, p, f: rad(o) + rad(a) * np.sin(f * t - rad(p))),
     ]
+
+
+NP_RADIANS = ("you converted with np.radians (or math.radians, np.deg2rad): it multiplies by a rounded pi / 180, "
+              "so its last bits differ from the paper's degrees * math.pi / 180.0 on {count} of {total} joints "
+              "(first: {first}). Write each conversion as degrees * math.pi / 180.0.")
+LAST_BITS = ("close, but not bit for bit ({count} of {total} joints differ in their last bits, the first: {first}). "
+             "Use the paper's arithmetic in its order: degrees * math.pi / 180.0, then "
+             "np.sin(t * frequency + phase) * max_angle + offset. The walking body is chaotic: a last-bit "
+             "difference in one target moves the Trot's 3D run by tenths of a metre.")
+
+
+def _with_np_radians(t, a, o, p, f):
+    return np.sin(np.asarray(t, dtype=float) * f + np.radians(p)) * np.radians(a) + np.radians(o)
+
+
+def _last_bits(results) -> str:
+    """For values close to the targets on every case: '' if bit for bit, else what differs and why."""
+    differ = [f"{gait} {joint}" for gait, joint, _, expected, got in results if not np.array_equal(got, expected)]
+    if not differ:
+        return ""
+    radians_like = all(np.array_equal(got, _with_np_radians(T, *params)) for _, _, params, _, got in results)
+    return (NP_RADIANS if radians_like else LAST_BITS).format(count=len(differ), total=len(results), first=differ[0])
 
 
 def _cases():
@@ -158,11 +188,12 @@ def _body(fn):
             results.append((gait, joint, params, expected, got))
         report.expect(vector_problem is None, "it accepts an array of t and returns one target per time.",
                       vector_problem or "")
-        if all(_close(got, expected) for *_, expected, got in results):
-            report.expect(True, f"it matches Gait.targets on all {len(JOINT_NAMES)} joints of the "
-                                f"{len(PAPER_GAITS)} paper gaits ({', '.join(PAPER_GAITS)}).", "")
-        else:
+        if not all(_close(got, expected) for *_, expected, got in results):
             report.fail(_diagnose(results))
+            return
+        bits = _last_bits(results)
+        report.expect(not bits, f"it equals Gait.targets bit for bit on all {len(JOINT_NAMES)} joints of the "
+                                f"{len(PAPER_GAITS)} paper gaits ({', '.join(PAPER_GAITS)}).", bits)
     return body
 
 
@@ -171,35 +202,43 @@ def check_joint_target(joint_target) -> bool:
     return check_function(TITLE, joint_target, SIGNATURE, _body)
 
 
-# -- exercise 1, hidden part: the paper's arithmetic, bit for bit ---------------------------------
+# -- exercise 1, hidden part: the same rule on random joints ---------------------------------------
 def _reference_joint_target(t, max_angle, offset, phase, frequency):
     """The original's arithmetic: degrees * math.pi / 180.0, then sin(t * f + phase) * amp + offset."""
     t = np.asarray(t, dtype=float)
-    return np.sin(t * frequency + phase * math.pi / 180.0) * (max_angle * math.pi / 180.0) + offset * math.pi / 180.0
+    return np.sin(t * frequency + _radians(phase)) * _radians(max_angle) + _radians(offset)
 
 
-def check_joint_target_exact(joint_target) -> bool:
-    """The targets equal ``Gait.targets`` bit for bit (the 3D world is chaotic: last bits move the Trot)."""
+def _random_cases(count: int, seed: int):
+    """(label, joint, params, Gait.targets of that joint) for ``count`` random gaits' first joints (seeded)."""
+    rng = np.random.default_rng(seed)
+    for k in range(count):
+        genes = np.concatenate([rng.uniform(0.02, 1.0, 1), [2.0], rng.uniform([0, -25, 0], [25, 25, 360], (8, 3)).ravel()])
+        gait = Gait(genes)
+        expected = gait.targets(T)
+        for j in (0, 5):
+            max_angle, offset, phase = map(float, gait.triplets[j])
+            yield f"random gait {k + 1}", JOINT_NAMES[j], (max_angle, offset, phase, gait.frequency), expected[:, j]
+
+
+def check_joint_target_exact(joint_target, count: int = 10, seed: int = 3) -> bool:
+    """The same rule as ``check_joint_target`` (Gait.targets bit for bit) on random joints, seeded."""
 
     def make_body(fn):
         def body(report):
-            differ = []
-            for gait, joint, params, expected in _cases():
+            results = []
+            for gait, joint, params, expected in _random_cases(count, seed):
                 got = np.asarray(fn(T.copy(), *params), dtype=float)
-                if got.shape != expected.shape or not _close(got, expected):
+                if not _close(got, expected):
                     report.fail("the values are not yet right: pass the check above (check_joint_target) first.")
                     return
-                if not np.array_equal(got, expected):
-                    differ.append(f"{gait} {joint}")
-            report.expect(not differ, "it equals the paper's arithmetic bit for bit on every joint.",
-                          f"close, but not bit for bit ({len(differ)} joints differ in their last bits, the first: "
-                          f"{differ[0] if differ else ''}). Use the paper's arithmetic in its order: degrees * math.pi "
-                          "/ 180.0 (np.radians rounds differently), then np.sin(t * frequency + phase) * max_angle "
-                          "+ offset. The walking body is chaotic: a last-bit difference in one target moves the "
-                          "Trot's 3D run by tenths of a metre.")
+                results.append((gait, joint, params, expected, got))
+            bits = _last_bits(results)
+            report.expect(not bits, f"it equals the paper's arithmetic bit for bit on {len(results)} random joints.",
+                          bits)
         return body
 
-    return check_function("joint_target, bit for bit", joint_target, SIGNATURE, make_body)
+    return check_function("joint_target, random joints", joint_target, SIGNATURE, make_body)
 
 
 def use_joint_target(joint_target):

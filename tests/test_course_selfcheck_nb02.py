@@ -1,4 +1,4 @@
-"""Notebook 02's new exercises: the servo law, one leg in pymunk, the feet's slip, and the fallbacks."""
+"""Notebook 02's new exercises: the servo law, one leg in pymunk in three steps, the feet's slip, and the fallbacks."""
 
 
 import numpy as np
@@ -63,72 +63,130 @@ def test_the_servo_fallback_picks_the_reference_for_an_unfinished_stub():
     assert nb02.use_servo_velocity(unfinished) is nb02._reference_servo_velocity
 
 
-# -- one leg in pymunk -------------------------------------------------------------------------------
-def test_the_reference_leg_passes(capsys):
-    assert nb02.check_build_leg(nb02._reference_build_leg) is True
-    assert "all 4 checks passed" in capsys.readouterr().out
+# -- one leg in pymunk, in three steps ------------------------------------------------------------------
+def segment_with(change):
+    """The reference segment with one thing broken by ``change(body, shape, mass, top, length, radius, group)``."""
+    def segment(mass, top, length, radius, group):
+        body, shape = nb02._reference_leg_segment(mass, top, length, radius, group)
+        return change(body, shape, mass, top, length, radius, group) or (body, shape)
+    return segment
 
 
-def leg_with(change):
-    """The reference leg with one thing broken by ``change(space, torso, hip, leg)``."""
-    def build(space, torso, hip, **sizes):
-        leg = nb02._reference_build_leg(space, torso, hip, **sizes)
-        change(space, torso, hip, leg)
-        return leg
-    return build
+def test_the_reference_steps_pass_their_checks():
+    assert nb02.check_leg_segment(nb02._reference_leg_segment) is True
+    assert nb02.check_leg_pivots(nb02._reference_leg_pivots) is True
+    assert nb02.check_leg_motors(nb02._reference_leg_motors) is True
 
 
-def test_a_leg_without_the_torsos_collision_group_is_named(capsys):
-    def own_group(space, torso, hip, leg):
-        for shape in leg["shapes"]:
-            shape.filter = pymunk.ShapeFilter(group=7)
+def test_a_segment_with_a_fixed_collision_group_is_named(capsys):
+    def group_one(body, shape, *args):
+        shape.filter = pymunk.ShapeFilter(group=1)
 
-    assert nb02.check_build_leg(leg_with(own_group)) is False
-    assert "collision group" in problems(capsys)[0]
-
-
-def test_a_knee_pivot_in_the_wrong_place_is_named(capsys):
-    def knee_at_the_hip(space, torso, hip, leg):
-        thigh, shin = leg["bodies"]
-        space.remove(leg["pivots"][1])
-        leg["pivots"] = (leg["pivots"][0], pymunk.PivotJoint(thigh, shin, hip))
-        space.add(leg["pivots"][1])
-
-    assert nb02.check_build_leg(leg_with(knee_at_the_hip)) is False
-    assert problems(capsys)[0].startswith("the knee pivot is at")
+    assert nb02.check_leg_segment(segment_with(group_one)) is False
+    assert "collision group is 1" in problems(capsys)[0]
 
 
-def test_parts_not_added_to_the_space_are_named(capsys):
-    def forget_motors(space, torso, hip, leg):
-        space.remove(*leg["motors"])
+def test_a_segment_in_world_coordinates_is_named(capsys):
+    def world_ends(body, shape, mass, top, length, radius, group):
+        world = pymunk.Segment(body, top, (top[0], top[1] - length), radius)
+        world.friction, world.filter = shape.friction, shape.filter
+        return body, world
 
-    assert nb02.check_build_leg(leg_with(forget_motors)) is False
-    assert problems(capsys)[0].startswith("add every part to the space")
+    assert nb02.check_leg_segment(segment_with(world_ends)) is False
+    assert "world points" in problems(capsys)[0]
+
+
+def test_a_moment_without_the_radius_is_named(capsys):
+    def thin(body, shape, mass, top, length, radius, group):
+        body.moment = pymunk.moment_for_segment(mass, (0, 0), (0, -length), 0.0)
+
+    assert nb02.check_leg_segment(segment_with(thin)) is False
+    assert "Pass the radius too" in problems(capsys)[0]
+
+
+def test_a_segment_left_at_the_origin_is_named(capsys):
+    def unplaced(body, shape, *args):
+        body.position = (0, 0)
+
+    assert nb02.check_leg_segment(segment_with(unplaced)) is False
+    assert "origin is at (0, 0)" in problems(capsys)[0]
+
+
+def test_a_segment_without_the_urdf_friction_is_named(capsys):
+    def slippery(body, shape, *args):
+        shape.friction = 0.5
+
+    assert nb02.check_leg_segment(segment_with(slippery)) is False
+    assert "friction is 0.5" in problems(capsys)[0]
+
+
+def test_a_knee_pivot_at_the_hip_is_named(capsys):
+    def knee_at_the_hip(torso, thigh, shin, hip, knee):
+        return pymunk.PivotJoint(torso, thigh, hip), pymunk.PivotJoint(thigh, shin, hip)
+
+    assert nb02.check_leg_pivots(knee_at_the_hip) is False
+    assert "pin both at the knee" in problems(capsys)[0]
+
+
+def test_a_pivot_given_the_hip_in_body_coordinates_is_named(capsys):
+    def local_zero(torso, thigh, shin, hip, knee):
+        return pymunk.PivotJoint(torso, thigh, (0, 0)), pymunk.PivotJoint(thigh, shin, knee)
+
+    assert nb02.check_leg_pivots(local_zero) is False
+    assert "takes a world point" in problems(capsys)[0]
+
+
+def test_a_knee_pivot_on_the_torso_is_named(capsys):
+    def knee_on_torso(torso, thigh, shin, hip, knee):
+        return pymunk.PivotJoint(torso, thigh, hip), pymunk.PivotJoint(torso, shin, knee)
+
+    assert nb02.check_leg_pivots(knee_on_torso) is False
+    assert "the knee pivot joins the torso and shin" in problems(capsys)[0]
+
+
+def test_pivots_with_explicit_anchors_in_body_coordinates_pass():
+    def anchors(torso, thigh, shin, hip, knee):
+        return (pymunk.PivotJoint(torso, thigh, torso.world_to_local(hip), (0, 0)),
+                pymunk.PivotJoint(thigh, shin, thigh.world_to_local(knee), (0, 0)))
+
+    assert nb02.check_leg_pivots(anchors) is True
 
 
 def test_a_motor_with_child_and_parent_swapped_is_named(capsys):
-    def swapped(space, torso, hip, leg):
-        space.remove(leg["motors"][0])
-        thigh = leg["bodies"][0]
-        leg["motors"] = (pymunk.GearJoint(thigh, torso, 0.0, 1.0), leg["motors"][1])
-        space.add(leg["motors"][0])
+    def swapped(torso, thigh, shin):
+        return pymunk.GearJoint(thigh, torso, 0.0, 1.0), pymunk.GearJoint(thigh, shin, 0.0, 1.0)
 
-    assert nb02.check_build_leg(leg_with(swapped)) is False
-    assert "parent first" in problems(capsys)[0]
+    assert nb02.check_leg_motors(swapped) is False
+    assert "swapped: the parent comes first" in problems(capsys)[0]
 
 
-def test_a_result_that_is_not_the_dict_of_parts_is_named(capsys):
-    assert nb02.check_build_leg(lambda space, torso, hip, **sizes: [1, 2]) is False
-    assert problems(capsys)[0].startswith("build_leg should return a dict")
+def test_a_knee_motor_on_the_torso_is_named(capsys):
+    def knee_on_torso(torso, thigh, shin):
+        return pymunk.GearJoint(torso, thigh, 0.0, 1.0), pymunk.GearJoint(torso, shin, 0.0, 1.0)
+
+    assert nb02.check_leg_motors(knee_on_torso) is False
+    assert "GearJoint(thigh, shin, 0, 1)" in problems(capsys)[0]
 
 
-def test_the_leg_fallback_picks_the_reference_for_an_unfinished_stub():
-    assert nb02.use_build_leg(unfinished) is nb02._reference_build_leg
+def test_a_motor_with_ratio_zero_is_named(capsys):
+    def no_ratio(torso, thigh, shin):
+        return pymunk.GearJoint(torso, thigh, 0.0, 0.0), pymunk.GearJoint(thigh, shin, 0.0, 1.0)
+
+    assert nb02.check_leg_motors(no_ratio) is False
+    assert "ratio 0" in problems(capsys)[0]
+
+
+def test_an_unfinished_step_falls_back_to_the_reference_and_the_leg_still_builds(capsys):
+    build = nb02.use_leg(unfinished, nb02._reference_leg_pivots, unfinished)
+    space, torso, hip = nb02.leg_bench()
+    leg = build(space, torso, hip)
+    assert len(leg["bodies"]) == 2 and all(m in space.constraints for m in leg["motors"])
+    assert capsys.readouterr().out.count("reference implementation") == 2
 
 
 def test_a_dropped_reference_leg_carries_the_torso():
     space, torso, hip = nb02.leg_bench()
-    leg = nb02._reference_build_leg(space, torso, hip)
+    leg = nb02.assemble_leg(space, torso, hip)
     nb02.drive_leg(space, leg, 200)
     assert 0.2 < torso.position.y < 0.3
 

@@ -1,12 +1,15 @@
-"""Self-checks for notebook 02's exercises: the servo law, one leg built in pymunk, the feet's slip,
+"""Self-checks for notebook 02's exercises: the servo law, one leg built in pymunk in three steps, the feet's slip,
 and one change that makes the Trot walk farther in 2D.
 
 ``check_servo_velocity``: the student's ``servo_velocity(angle, velocity, target, force, inertia,
 dt, gain)``, pybullet's position control as a velocity request clamped by the force, against the
 reference law on chosen inputs; ``check_servo_matches_pymunk`` drives it step after step beside the
 walker's own servo (``quadlib.worlds.walker2d.servo_response``).
-``check_build_leg``: the student's ``build_leg(space, torso, hip, ...)``; the check looks at the
-bodies, shapes and constraints it returns, then drops the leg on a ground and drives it.
+One leg in three steps, each checked on its own: ``check_leg_segment`` (a body and its capsule:
+mass, moment, origin, segment ends, radius, friction, group, on two segments), ``check_leg_pivots``
+(the hip and knee pivots, on two legs) and ``check_leg_motors`` (the two GearJoints, parent first;
+then a leg built with them is dropped on a ground and its hip driven). ``assemble_leg`` puts the
+three steps together.
 ``check_foot_slip``: the student's ``foot_slip(x, angle, down, radius)`` on made-up feet whose
 answer is known (rolling, sliding, lifted), and ``check_foot_slip_on_a_run`` on a real rollout.
 ``check_distance_and_speed``: the student's ``distance_and_speed(x, dt, window)`` (distance, mean
@@ -31,7 +34,7 @@ from quadlib.gait import GENE_NAMES, N_GENES, Gait, GaitError, load_gait
 from quadlib.course.selfcheck import check_function, run_check, yours_or_reference
 
 # library names that solve one of the notebook's exercises: the notebook's cells never mention them
-SOLVED_BY = ("build_walker", "leg_layout")
+SOLVED_BY = ("build_walker", "leg_layout", "assemble_leg")
 
 TITLE = "make_farther"
 MARGIN = 1.0  # m farther than the Trot: well clear of a lucky wobble
@@ -241,31 +244,57 @@ def use_servo_velocity(servo_velocity):
     return yours_or_reference("servo_velocity", servo_velocity, _reference_servo_velocity, check_servo_velocity)
 
 
-# -- one leg in pymunk ----------------------------------------------------------------------------------
-LEG_SIGNATURE = "build_leg(space, torso, hip, thigh_length, shin_length, radius, thigh_mass, shin_mass, group)"
+# -- one leg in pymunk, in three steps: bodies, pivots, motors --------------------------------------------
 LEG = dict(thigh_length=0.1, shin_length=0.1, radius=0.02, thigh_mass=0.2, shin_mass=0.2, group=1)
-LEG_KEYS = ("bodies", "shapes", "pivots", "motors")
+SEGMENT_SIGNATURE = "leg_segment(mass, top, length, radius, group)"
+PIVOTS_SIGNATURE = "leg_pivots(torso, thigh, shin, hip, knee)"
+MOTORS_SIGNATURE = "leg_motors(torso, thigh, shin)"
+# (mass kg, top (x, y) m, length m, radius m, group): off the origin, two sizes, two groups, so that world
+# and body coordinates, a fixed group and a forgotten argument all show
+SEGMENT_CASES = [(0.2, (0.0, 0.4), 0.1, 0.02, 1), (0.35, (0.3, 0.25), 0.17, 0.015, 7)]
 
 
-def _reference_build_leg(space, torso, hip, thigh_length=0.1, shin_length=0.1, radius=0.02, thigh_mass=0.2,
-                         shin_mass=0.2, group=1):
+def _reference_leg_segment(mass, top, length, radius, group):
+    """One capsule segment hanging from the world point ``top``: (body, shape), the body's origin at ``top``."""
     import pymunk
 
+    body = pymunk.Body(mass, pymunk.moment_for_segment(mass, (0, 0), (0, -length), radius))
+    body.position = top
+    shape = pymunk.Segment(body, (0, 0), (0, -length), radius)
+    shape.friction = 1.0
+    shape.filter = pymunk.ShapeFilter(group=group)
+    return body, shape
+
+
+def _reference_leg_pivots(torso, thigh, shin, hip, knee):
+    """PivotJoint(torso, thigh, hip) and PivotJoint(thigh, shin, knee): world points."""
+    import pymunk
+
+    return pymunk.PivotJoint(torso, thigh, hip), pymunk.PivotJoint(thigh, shin, knee)
+
+
+def _reference_leg_motors(torso, thigh, shin):
+    """GearJoint(torso, thigh, 0, 1) and GearJoint(thigh, shin, 0, 1): parent first."""
+    import pymunk
+
+    return pymunk.GearJoint(torso, thigh, 0.0, 1.0), pymunk.GearJoint(thigh, shin, 0.0, 1.0)
+
+
+def assemble_leg(space, torso, hip, segment=_reference_leg_segment, pivots=_reference_leg_pivots,
+                 motors=_reference_leg_motors, thigh_length=0.1, shin_length=0.1, radius=0.02, thigh_mass=0.2,
+                 shin_mass=0.2, group=1):
+    """Hang a thigh and a shin from the world point ``hip`` under ``torso``, built by the three step functions.
+
+    Returns {"bodies": (thigh, shin), "shapes": (...), "pivots": (hip, knee), "motors": (hip, knee)}, all
+    added to ``space``. Lengths and radius in m, masses in kg.
+    """
     knee = (hip[0], hip[1] - thigh_length)
-    bodies, shapes = [], []
-    for mass, top, length in ((thigh_mass, hip, thigh_length), (shin_mass, knee, shin_length)):
-        body = pymunk.Body(mass, pymunk.moment_for_segment(mass, (0, 0), (0, -length), radius))
-        body.position = top
-        shape = pymunk.Segment(body, (0, 0), (0, -length), radius)
-        shape.friction = 1.0
-        shape.filter = pymunk.ShapeFilter(group=group)
-        bodies.append(body)
-        shapes.append(shape)
-    thigh, shin = bodies
-    pivots = (pymunk.PivotJoint(torso, thigh, hip), pymunk.PivotJoint(thigh, shin, knee))
-    motors = (pymunk.GearJoint(torso, thigh, 0.0, 1.0), pymunk.GearJoint(thigh, shin, 0.0, 1.0))
-    space.add(*bodies, *shapes, *pivots, *motors)
-    return {"bodies": tuple(bodies), "shapes": tuple(shapes), "pivots": pivots, "motors": motors}
+    thigh, thigh_shape = segment(thigh_mass, hip, thigh_length, radius, group)
+    shin, shin_shape = segment(shin_mass, knee, shin_length, radius, group)
+    joints = tuple(pivots(torso, thigh, shin, hip, knee))
+    drives = tuple(motors(torso, thigh, shin))
+    space.add(thigh, shin, thigh_shape, shin_shape, *joints, *drives)
+    return {"bodies": (thigh, shin), "shapes": (thigh_shape, shin_shape), "pivots": joints, "motors": drives}
 
 
 def leg_bench(gravity: float = -10.0, ground_friction: float = 0.5, group: int = 1):
@@ -312,61 +341,161 @@ def drive_leg(space, leg, steps: int, hip_target=None, knee_target=None, force: 
     return np.array(angles)
 
 
-def _leg_parts(report, leg):
+def _num(x) -> str:
+    return f"{float(x):.4g}"
+
+
+def _point(p) -> str:
+    return f"({_num(p[0])}, {_num(p[1])})"
+
+
+def _segment_case(report, fn, mass, top, length, radius, group) -> bool:
     import pymunk
 
-    if leg is None:
-        return report.fail("build_leg returned None: did you forget the `return`?")
-    if not isinstance(leg, dict) or not all(key in leg for key in LEG_KEYS):
-        return report.fail(f"build_leg should return a dict with the keys {', '.join(LEG_KEYS)}, each a pair "
-                           f"(thigh first); got {type(leg).__name__}"
-                           + (f" with keys {sorted(leg)}" if isinstance(leg, dict) else "") + ".")
-    kinds = {"bodies": pymunk.Body, "shapes": pymunk.Segment, "pivots": pymunk.PivotJoint, "motors": pymunk.GearJoint}
-    for key, kind in kinds.items():
-        parts = leg[key]
-        if len(parts) != 2 or not all(isinstance(p, kind) for p in parts):
-            return report.fail(f"leg[{key!r}] should be two pymunk.{kind.__name__} (thigh first, then shin).")
-    return report.expect(True, "it returns two bodies, two segment shapes, two pivot joints and two motors.", "")
+    where = f"leg_segment({mass}, {top}, {length}, {radius}, {group})"
+    result = fn(mass, top, length, radius, group)
+    if result is None:
+        return report.fail(f"{where} returned None: did you forget the `return`?")
+    try:
+        body, shape = result
+    except (TypeError, ValueError):
+        return report.fail(f"{where} should return two things, (body, shape); got {type(result).__name__}.")
+    if not isinstance(body, pymunk.Body) or not isinstance(shape, pymunk.Segment):
+        return report.fail(f"{where} should return (pymunk.Body, pymunk.Segment); got ({type(body).__name__}, "
+                           f"{type(shape).__name__}).")
+    moment = pymunk.moment_for_segment(mass, (0, 0), (0, -length), radius)
+    if not math.isclose(body.mass, mass):
+        return report.fail(f"{where}: the body weighs {_num(body.mass)} kg; it should weigh mass = {mass} kg.")
+    if not math.isclose(body.moment, moment, rel_tol=1e-9):
+        thin = pymunk.moment_for_segment(mass, (0, 0), (0, -length), 0.0)
+        hint = (" Pass the radius too: moment_for_segment(mass, (0, 0), (0, -length), radius)."
+                if math.isclose(body.moment, thin, rel_tol=1e-9) else
+                " Use pymunk.moment_for_segment(mass, (0, 0), (0, -length), radius): the segment in the body's own "
+                "coordinates, which turn about the body's origin at the top.")
+        return report.fail(f"{where}: the body's moment is {_num(body.moment)} kg m^2, expected {_num(moment)}.{hint}")
+    if abs(body.position - top) > 1e-9:
+        return report.fail(f"{where}: the body's origin is at {_point(body.position)} m; put it at the top, "
+                           f"body.position = top = {_point(top)}.")
+    if shape.body is not body:
+        return report.fail(f"{where}: the shape belongs to another body: pymunk.Segment(body, a, b, radius).")
+    a, b = shape.a, shape.b
+    if abs(a - (0, 0)) > 1e-9 or abs(b - (0, -length)) > 1e-9:
+        if abs(a - top) < 1e-9:
+            return report.fail(f"{where}: the segment runs from {_point(a)} to {_point(b)}: those are world points. "
+                               f"A shape's ends are in the body's coordinates: (0, 0) to (0, -length).")
+        if abs(b - (0, length)) < 1e-9:
+            return report.fail(f"{where}: the segment points up, to {_point(b)}; the leg hangs down: (0, -length).")
+        return report.fail(f"{where}: the segment runs from {_point(a)} to {_point(b)}; it should run from (0, 0) "
+                           f"to (0, {-length}) in the body's coordinates.")
+    if not math.isclose(shape.radius, radius):
+        return report.fail(f"{where}: the segment's radius is {_num(shape.radius)} m; use the radius argument, "
+                           f"{radius} m.")
+    if not math.isclose(shape.friction, 1.0):
+        return report.fail(f"{where}: the shape's friction is {_num(shape.friction)}; the URDF's 1.0 (the ground's 0.5 "
+                           "times it gives every contact 0.5).")
+    if shape.filter.group != group:
+        return report.fail(f"{where}: the shape's collision group is {shape.filter.group}; use "
+                           f"pymunk.ShapeFilter(group=group), group = {group} here, or the leg collides with the torso.")
+    return True
 
 
-def _leg_structure(report, leg, space, torso, hip) -> bool:
-    thigh, shin = leg["bodies"]
-    knee = (hip[0], hip[1] - LEG["thigh_length"])
-    missing = [name for name, part in (("thigh", thigh), ("shin", shin)) if part not in space.bodies]
-    missing += [f"a {key[:-1]}" for key in ("shapes", "pivots", "motors")
-                for part in leg[key] if part not in (space.shapes if key == "shapes" else space.constraints)]
-    if missing:
-        return report.fail(f"add every part to the space (space.add(...)): {', '.join(missing)} is not in it.")
-    for name, body, mass in (("thigh", thigh, LEG["thigh_mass"]), ("shin", shin, LEG["shin_mass"])):
-        if not math.isclose(body.mass, mass) or not 0 < body.moment < math.inf:
-            return report.fail(f"the {name} should weigh {mass} kg (its thigh_mass/shin_mass argument) with a finite "
-                               f"moment > 0 (pymunk.moment_for_segment); it has mass {body.mass:.4g} kg, moment "
-                               f"{body.moment:.4g}.")
-    for name, shape, body, length in (("thigh", leg["shapes"][0], thigh, LEG["thigh_length"]),
-                                      ("shin", leg["shapes"][1], shin, LEG["shin_length"])):
-        if shape.body is not body:
-            return report.fail(f"the {name}'s shape belongs to another body: pymunk.Segment({name}, a, b, radius).")
-        if not math.isclose(abs(shape.a - shape.b), length, abs_tol=1e-9) or not math.isclose(shape.radius,
-                                                                                              LEG["radius"]):
-            return report.fail(f"the {name}'s segment should be {length} m long with radius {LEG['radius']} m; it is "
-                               f"{abs(shape.a - shape.b):.4g} m with radius {shape.radius:.4g} m.")
-        if shape.filter.group != LEG["group"]:
-            return report.fail(f"give the {name}'s shape the torso's collision group (pymunk.ShapeFilter(group=group)):"
-                               " otherwise the leg collides with the torso it hangs from.")
-    pairs = (("hip", torso, thigh, hip), ("knee", thigh, shin, knee))
-    for (name, a, b, at), pivot, motor in zip(pairs, leg["pivots"], leg["motors"]):
-        if {pivot.a, pivot.b} != {a, b} or {motor.a, motor.b} != {a, b}:
-            parent = "the torso" if name == "hip" else "the thigh"
-            child = "the thigh" if name == "hip" else "the shin"
-            return report.fail(f"the {name}'s pivot and motor should join {parent} and {child}.")
-        world = pivot.a.local_to_world(pivot.anchor_a)
-        if abs(world - at) > 1e-6:
-            return report.fail(f"the {name} pivot is at ({world.x:.3f}, {world.y:.3f}) m; it should pin the two "
-                               f"bodies at the {name}, ({at[0]:.3f}, {at[1]:.3f}) m.")
-        if motor.a is not a or not math.isclose(motor.ratio, 1.0):
-            return report.fail(f"the {name} motor: pymunk.GearJoint(parent, child, 0, 1) -- parent first, ratio 1 "
-                               "(it drives the child's angle minus the parent's to its phase).")
-    return report.expect(True, "masses, segments, collision group, pivots at hip and knee, motors parent first.", "")
+def check_leg_segment(leg_segment) -> bool:
+    """``leg_segment``: mass, moment, origin, segment ends, radius, friction and group, on two segments."""
+
+    def make_body(fn):
+        def body(report):
+            for case in SEGMENT_CASES:
+                if not _segment_case(report, fn, *case):
+                    return
+            report.expect(True, f"on {len(SEGMENT_CASES)} segments: mass, moment_for_segment, origin at the top, "
+                                "the capsule in body coordinates, radius, friction 1.0 and the collision group.", "")
+        return body
+
+    return check_function("leg_segment", leg_segment, SEGMENT_SIGNATURE, make_body)
+
+
+def _bench_bodies(hip, thigh_length):
+    """A torso and a reference thigh and shin hanging from ``hip``: (torso, thigh, shin, knee)."""
+    import pymunk
+
+    torso = pymunk.Body(0.3, math.inf)
+    torso.position = (hip[0], hip[1] + 0.05)
+    knee = (hip[0], hip[1] - thigh_length)
+    thigh, _ = _reference_leg_segment(0.2, hip, thigh_length, 0.02, 1)
+    shin, _ = _reference_leg_segment(0.2, knee, 0.1, 0.02, 1)
+    return torso, thigh, shin, knee
+
+
+PIVOT_CASES = [((0.0, 0.4), 0.1), ((0.25, 0.6), 0.13)]  # (hip m, thigh length m): the bench's, and one off-centre
+
+
+def _pivots_case(report, fn, hip, thigh_length) -> bool:
+    import pymunk
+
+    torso, thigh, shin, knee = _bench_bodies(hip, thigh_length)
+    where = f"leg_pivots(torso, thigh, shin, hip={hip}, knee={_point(knee)})"
+    result = fn(torso, thigh, shin, hip, knee)
+    try:
+        pivots = tuple(result)
+    except TypeError:
+        return report.fail(f"{where} should return (hip_pivot, knee_pivot); got {type(result).__name__}.")
+    if len(pivots) != 2 or not all(isinstance(p, pymunk.PivotJoint) for p in pivots):
+        return report.fail(f"{where} should return two pymunk.PivotJoint (hip first); got "
+                           f"{[type(p).__name__ for p in pivots]}.")
+    names = {id(torso): "torso", id(thigh): "thigh", id(shin): "shin"}
+    for name, pivot, pair, at in (("hip", pivots[0], (torso, thigh), hip), ("knee", pivots[1], (thigh, shin), knee)):
+        if {id(pivot.a), id(pivot.b)} != {id(b) for b in pair}:
+            joined = " and ".join(names.get(id(b), "another body") for b in (pivot.a, pivot.b))
+            return report.fail(f"{where}: the {name} pivot joins the {joined}; it should join the {names[id(pair[0])]} "
+                               f"and the {names[id(pair[1])]}.")
+        ends = (pivot.a.local_to_world(pivot.anchor_a), pivot.b.local_to_world(pivot.anchor_b))
+        if any(abs(end - at) > 1e-6 for end in ends):
+            return report.fail(f"{where}: the {name} pivot pins its bodies at {_point(ends[0])} and {_point(ends[1])} "
+                               f"m; it should pin both at the {name}, {_point(at)} m. PivotJoint(a, b, point) takes "
+                               "a world point.")
+    return True
+
+
+def check_leg_pivots(leg_pivots) -> bool:
+    """``leg_pivots``: the hip pivot joins torso and thigh at the hip, the knee pivot thigh and shin at the knee."""
+
+    def make_body(fn):
+        def body(report):
+            for case in PIVOT_CASES:
+                if not _pivots_case(report, fn, *case):
+                    return
+            report.expect(True, f"on {len(PIVOT_CASES)} legs: the hip pivot joins torso and thigh at the hip, the knee "
+                                "pivot thigh and shin at the knee.", "")
+        return body
+
+    return check_function("leg_pivots", leg_pivots, PIVOTS_SIGNATURE, make_body)
+
+
+def _motors_parts(report, fn) -> bool:
+    import pymunk
+
+    torso, thigh, shin, _ = _bench_bodies((0.0, 0.4), 0.1)
+    result = fn(torso, thigh, shin)
+    try:
+        motors = tuple(result)
+    except TypeError:
+        return report.fail(f"leg_motors should return (hip_motor, knee_motor); got {type(result).__name__}.")
+    if len(motors) != 2 or not all(isinstance(m, pymunk.GearJoint) for m in motors):
+        return report.fail(f"leg_motors should return two pymunk.GearJoint (hip first); got "
+                           f"{[type(m).__name__ for m in motors]}.")
+    names = {id(torso): "torso", id(thigh): "thigh", id(shin): "shin"}
+    for name, motor, (parent, child) in (("hip", motors[0], (torso, thigh)), ("knee", motors[1], (thigh, shin))):
+        got = (names.get(id(motor.a), "another body"), names.get(id(motor.b), "another body"))
+        want = (names[id(parent)], names[id(child)])
+        if got != want:
+            swapped = " (swapped: the parent comes first)" if got == want[::-1] else ""
+            return report.fail(f"leg_motors: the {name} motor is GearJoint({got[0]}, {got[1]}, ...); it should be "
+                               f"GearJoint({want[0]}, {want[1]}, 0, 1){swapped}.")
+        if not math.isclose(motor.ratio, 1.0) or not math.isclose(motor.phase, 0.0, abs_tol=1e-12):
+            return report.fail(f"leg_motors: the {name} motor has phase {_num(motor.phase)} and ratio "
+                               f"{_num(motor.ratio)}; use GearJoint(parent, child, 0.0, 1.0) (the notebook sets the "
+                               "phase, the target, every step).")
+    return report.expect(True, "GearJoint(torso, thigh, 0, 1) and GearJoint(thigh, shin, 0, 1), parent first.", "")
 
 
 def _leg_drive(report, leg, space, torso) -> bool:
@@ -389,23 +518,26 @@ def _leg_drive(report, leg, space, torso) -> bool:
     return True
 
 
-def check_build_leg(build_leg) -> bool:
-    """Build the student's leg on ``leg_bench``, inspect it, then drop and drive it."""
+def check_leg_motors(leg_motors) -> bool:
+    """``leg_motors``: the two GearJoints, parent first; then a leg with them is dropped and its hip driven."""
 
     def make_body(fn):
         def body(report):
-            space, torso, hip = leg_bench()
-            leg = fn(space, torso, hip, **LEG)
-            if not _leg_parts(report, leg) or not _leg_structure(report, leg, space, torso, hip):
+            if not _motors_parts(report, fn):
                 return
-            _leg_drive(report, leg, space, torso)
+            space, torso, hip = leg_bench()
+            _leg_drive(report, assemble_leg(space, torso, hip, motors=fn, **LEG), space, torso)
         return body
 
-    return check_function("build_leg", build_leg, LEG_SIGNATURE, make_body)
+    return check_function("leg_motors", leg_motors, MOTORS_SIGNATURE, make_body)
 
 
-def use_build_leg(build_leg):
-    return yours_or_reference("build_leg", build_leg, _reference_build_leg, check_build_leg)
+def use_leg(leg_segment, leg_pivots, leg_motors):
+    """A leg builder ``build(space, torso, hip)`` from the student's three steps that pass, the reference's else."""
+    steps = (yours_or_reference("leg_segment", leg_segment, _reference_leg_segment, check_leg_segment),
+             yours_or_reference("leg_pivots", leg_pivots, _reference_leg_pivots, check_leg_pivots),
+             yours_or_reference("leg_motors", leg_motors, _reference_leg_motors, check_leg_motors))
+    return lambda space, torso, hip: assemble_leg(space, torso, hip, *steps, **LEG)
 
 
 # -- the feet's slip ---------------------------------------------------------------------------------------

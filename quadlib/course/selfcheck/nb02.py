@@ -399,19 +399,23 @@ def _segment_case(report, fn, mass, top, length, radius, group) -> bool:
     return True
 
 
-def check_leg_segment(leg_segment) -> bool:
-    """``leg_segment``: mass, moment, origin, segment ends, radius, friction and group, on two segments."""
+def _check_cases(title, fn, signature, cases, check_case, success) -> bool:
+    """Run ``check_case(report, fn, *case)`` on each case, stopping at the first failure; ``success`` if all pass."""
 
     def make_body(fn):
         def body(report):
-            for case in SEGMENT_CASES:
-                if not _segment_case(report, fn, *case):
-                    return
-            report.expect(True, f"on {len(SEGMENT_CASES)} segments: mass, moment_for_segment, origin at the top, "
-                                "the capsule in body coordinates, radius, friction 1.0 and the collision group.", "")
+            if all(check_case(report, fn, *case) for case in cases):
+                report.expect(True, success, "")
         return body
 
-    return check_function("leg_segment", leg_segment, SEGMENT_SIGNATURE, make_body)
+    return check_function(title, fn, signature, make_body)
+
+
+def check_leg_segment(leg_segment) -> bool:
+    """``leg_segment``: mass, moment, origin, segment ends, radius, friction and group, on two segments."""
+    return _check_cases("leg_segment", leg_segment, SEGMENT_SIGNATURE, SEGMENT_CASES, _segment_case,
+                        f"on {len(SEGMENT_CASES)} segments: mass, moment_for_segment, origin at the top, the capsule "
+                        "in body coordinates, radius, friction 1.0 and the collision group.")
 
 
 def _bench_bodies(hip, thigh_length):
@@ -458,17 +462,9 @@ def _pivots_case(report, fn, hip, thigh_length) -> bool:
 
 def check_leg_pivots(leg_pivots) -> bool:
     """``leg_pivots``: the hip pivot joins torso and thigh at the hip, the knee pivot thigh and shin at the knee."""
-
-    def make_body(fn):
-        def body(report):
-            for case in PIVOT_CASES:
-                if not _pivots_case(report, fn, *case):
-                    return
-            report.expect(True, f"on {len(PIVOT_CASES)} legs: the hip pivot joins torso and thigh at the hip, the knee "
-                                "pivot thigh and shin at the knee.", "")
-        return body
-
-    return check_function("leg_pivots", leg_pivots, PIVOTS_SIGNATURE, make_body)
+    return _check_cases("leg_pivots", leg_pivots, PIVOTS_SIGNATURE, PIVOT_CASES, _pivots_case,
+                        f"on {len(PIVOT_CASES)} legs: the hip pivot joins torso and thigh at the hip, the knee pivot "
+                        "thigh and shin at the knee.")
 
 
 def _motors_parts(report, fn) -> bool:

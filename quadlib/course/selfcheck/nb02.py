@@ -34,7 +34,7 @@ from quadlib.gait import GENE_NAMES, N_GENES, Gait, GaitError, load_gait
 from quadlib.course.selfcheck import check_function, run_check, yours_or_reference
 
 # library names that solve one of the notebook's exercises: the notebook's cells never mention them
-SOLVED_BY = ("build_walker", "leg_layout", "assemble_leg")
+SOLVED_BY = ("build_walker", "leg_layout")
 
 TITLE = "make_farther"
 MARGIN = 1.0  # m farther than the Trot: well clear of a lucky wobble

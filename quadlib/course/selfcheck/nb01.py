@@ -128,13 +128,28 @@ def _as_values(result, where: str):
     return values, None
 
 
+def _plain(values) -> str:
+    """Numbers as plain text (no np.float64(...) or array(...)): one number, or a short list."""
+    flat = np.ravel(values)
+    shown = ", ".join(f"{float(v):.4g}" for v in flat[:5]) + (", ..." if flat.size > 5 else "")
+    return shown if flat.size == 1 else f"[{shown}] (shape {np.shape(values)})"
+
+
+def _described(result) -> str:
+    """What the student returned, in words: plain numbers if it is numbers, else its type."""
+    try:
+        return _plain(np.asarray(result, dtype=float))
+    except (TypeError, ValueError):
+        return f"a {type(result).__name__}"
+
+
 def _check_scalar(report, fn, params) -> bool:
     values, problem = _as_values(fn(10.0, *params), "for one time t = 10, your function")
     if problem:
         return report.fail(problem)
     return report.expect(values.size == 1 and np.isfinite(values).all(),
                          "it takes one time t and returns one number.",
-                         f"for one time t = 10 it should return one finite number, got {values!r}.")
+                         f"for one time t = 10 it should return one finite number, got {_plain(values)}.")
 
 
 def _one_time_at_a_time(fn, params) -> np.ndarray:
@@ -464,7 +479,7 @@ def _as_pairs(result, where: str):
         pairs = [(str(leg), float(step)) for leg, step in result]
     except (TypeError, ValueError):
         return None, (f"{where} should return a list of 4 (leg, step) pairs, e.g. [('LF', 0.0), ('LH', 39.3), ...]; "
-                      f"got {result!r}.")
+                      f"got {_described(result)}.")
     if sorted(leg for leg, _ in pairs) != sorted(LEGS):
         return None, f"{where} should give each of the legs {', '.join(LEGS)} once; got {[leg for leg, _ in pairs]}."
     return pairs, None

@@ -714,7 +714,9 @@ def _as_three(result):
     except (TypeError, ValueError):
         values = None
     if values is None or values.shape != (3,):
-        return None, f"distance_and_speed should return three numbers (distance, speed, top speed); got {result!r}."
+        shown = (", ".join(f"{float(v):.4g}" for v in np.ravel(values)) if values is not None
+                 else f"a {type(result).__name__}")
+        return None, f"distance_and_speed should return three numbers (distance, speed, top speed); got {shown}."
     return values, None
 
 

@@ -37,6 +37,7 @@ JOBS = 2  # notebooks built or graded at once (the machines have 2 cores)
 each_master = pytest.mark.parametrize("path", MASTERS, ids=lambda path: path.stem)
 IDENTIFIER = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 SOLUTION_LINE = re.compile(r"^\s*#\s*(BEGIN|END) SOLUTION\b")
+SOLUTION_SUFFIX = re.compile(r"#\s*SOLUTION\s*$")  # a one-line blank: otter keeps ``name = ...``
 
 
 def master(path):
@@ -104,9 +105,10 @@ def test_the_course_asks_at_least_25_auto_graded_exercises():
 
 # -- the student editions ----------------------------------------------------------------------
 def solution_lines(path) -> set[str]:
-    """The lines otter must remove: inside the ``# BEGIN/END SOLUTION`` comments of a solution cell (the
-    whole cell if it has none), and the answer cells of manual questions; minus lines the master also
-    has outside its solutions (a ``return`` a given cell has too) and blank ones."""
+    """The lines otter must remove: inside the ``# BEGIN/END SOLUTION`` comments of a solution cell and its
+    lines ending in ``# SOLUTION`` (the whole cell if it has neither), and the answer cells of manual
+    questions; minus lines the master also has outside its solutions (a ``return`` a given cell has too)
+    and blank ones."""
     inside, outside, in_solution = set(), set(), False
     for cell in cells(path):
         mark = marker(cell)
@@ -117,11 +119,14 @@ def solution_lines(path) -> set[str]:
         if not in_solution:
             outside.update(line.strip() for line in lines)
             continue
-        if cell.cell_type == "code" and any(SOLUTION_LINE.match(line) for line in lines):
+        if cell.cell_type == "code" and any(SOLUTION_LINE.match(line) or SOLUTION_SUFFIX.search(line)
+                                            for line in lines):
             keep = True
             for line in lines:
                 if SOLUTION_LINE.match(line):
                     keep = "END" in line
+                elif SOLUTION_SUFFIX.search(line):
+                    inside.add(line.strip())
                 else:
                     (outside if keep else inside).add(line.strip())
         else:

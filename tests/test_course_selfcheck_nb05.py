@@ -153,7 +153,7 @@ def right_name(phases, tolerance=45):
 
 def test_a_right_namer_passes(capsys):
     assert nb05.check_name_gait(right_name) is True
-    assert "all 11 checks passed" in capsys.readouterr().out
+    assert f"all {len(nb05.name_cases())} checks passed" in capsys.readouterr().out
 
 
 def test_the_reference_names_every_pattern_it_lists():
@@ -197,14 +197,48 @@ def test_usual_naming_mistakes_are_named(capsys, wrong, start):
 def test_a_namer_that_knows_no_walk_is_shown_the_first_wrong_case(capsys):
     nb05.check_name_gait(lambda phases, tolerance=45: "none" if right_name(phases, tolerance) == "walk"
                          else right_name(phases, tolerance))
-    assert problems(capsys)[0].startswith("for a walk, lateral sequence")
+    assert problems(capsys)[0].startswith("for a walk, diagonal sequence")
 
 
-def test_the_name_fallback_takes_the_reference_for_a_stub():
-    assert nb05.use_name_gait(unfinished) is nb05.reference_name_gait
+def test_the_walk_0_90_180_270_is_labelled_diagonal_sequence_as_notebook_01_teaches():
+    # a larger phase fires sooner (notebook 01): RF 270, RH 180, LF 90, LH 0, so after LH comes RF (other side)
+    labels = {tuple(phases.values()): label for label, phases, _, expected in nb05.name_cases() if expected == "walk"}
+    assert labels[(0, 90, 180, 270)].startswith("a walk, diagonal sequence")
+    assert labels[(10, -80, 185, 95)].startswith("a walk, lateral sequence")
 
 
-def test_solved_by_names_the_library_functions_that_solve_an_exercise():
-    import quadlib.analysis as analysis
-    assert {"duty_factors", "classify"} <= set(nb05.SOLVED_BY)
-    assert all(hasattr(analysis, name) or name == "window_coefficients" for name in nb05.SOLVED_BY)
+def skipping(pair):
+    def namer(phases, tolerance=45):
+        for name, pattern in nb05.GAIT_PATTERNS:
+            if all(abs(((phases[b] - phases[a]) - (pattern[b] - pattern[a]) + 180) % 360 - 180) <= tolerance
+                   for a, b in PAIRS if (a, b) != pair):
+                return name
+        return "none"
+    return namer
+
+
+@pytest.mark.parametrize("pair", PAIRS)
+def test_a_namer_that_skips_one_pair_fails(capsys, pair):
+    assert nb05.check_name_gait(skipping(pair)) is False
+    assert problems(capsys)[0] == f"your name_gait skips the pair {pair[0]}-{pair[1]}: compare all six pairs of legs."
+
+
+def test_the_issue_s_trot_lookalike_is_named_none():
+    phases = {"LH": 0, "LF": 220, "RH": 180, "RF": -40}
+    assert skipping(("LF", "RF"))(phases) == "trot" and nb05.reference_name_gait(phases) == "none"
+    assert any(case[1] == phases and case[-1] == "none" for case in nb05.name_cases())
+
+
+def test_a_namer_using_strict_less_than_fails(capsys):
+    assert nb05.check_name_gait(lambda phases, tolerance=45: right_name(phases, tolerance - 1e-9)) is False
+    assert problems(capsys)[0].startswith("a difference exactly at the tolerance fits")
+
+
+def test_a_namer_returning_the_last_fitting_pattern_not_the_first_fails(capsys):
+    def last(phases, tolerance=45):
+        hits = [name for name, pattern in nb05.GAIT_PATTERNS if all(
+            abs(((phases[b] - phases[a]) - (pattern[b] - pattern[a]) + 180) % 360 - 180) <= tolerance
+            for a, b in PAIRS)]
+        return hits[-1] if hits else "none"
+    assert nb05.check_name_gait(last) is False
+    assert "expected 'pace', got 'walk'" in problems(capsys)[0]

@@ -289,15 +289,29 @@ def name_cases() -> list[tuple]:
         ("a pace, each leg up to 25 deg off", _table(10, -15, 190, 165), 45, "pace"),
         ("a bound across the +/-180 seam", _table(170, -15, 175, -5), 45, "bound"),
         ("a pronk, legs within 20 deg", _table(5, -10, 10, -5), 45, "pronk"),
-        ("a walk, lateral sequence", _table(0, 90, 180, 270), 45, "walk"),
-        ("a walk, diagonal sequence", _table(10, -80, 185, 95), 45, "walk"),
+        ("a walk, diagonal sequence (a hind foot, then the other side's front foot)",
+         _table(0, 90, 180, 270), 45, "walk"),
+        ("a walk, lateral sequence (a hind foot, then its own side's front foot)",
+         _table(10, -80, 185, 95), 45, "walk"),
         ("phases written 0..360 (350 is -10)", _table(350, 170, 175, 355), 45, "trot"),
         ("a trot whose LF and RH are 40 deg off in opposite ways (LF-RH is 80 off)",
          _table(0, 220, 140, 0), 45, "none"),
         ("a trot 30 deg off, at a tolerance of 20 deg", _table(0, 150, 180, 0), 20, "none"),
         ("the same at 45 deg", _table(0, 150, 180, 0), 45, "trot"),
         ("one side paces, the other does not (the paper's Pacing)", _table(0, 10, 120, 175), 45, "none"),
-    ]
+        ("a trot whose LF-RF pair alone is 80 deg off", _table(0, 220, 180, -40), 45, "none"),
+        ("a trot 45 deg off in its LF pairs (exactly at the tolerance fits)", _table(0, 225, 180, 0), 45, "trot"),
+        ("a walk at a tolerance of 90 deg, where a pace fits too (the first pattern that fits wins)",
+         _table(0, 90, 180, 270), 90, "pace"),
+    ] + [(f"a trot whose {a}-{b} pair alone is 60 deg off", _one_pair_off(a, b), 45, "none") for a, b in LEG_PAIRS]
+
+
+def _one_pair_off(a: str, b: str) -> dict:
+    """A textbook trot with leg a turned +30 deg and leg b -30 deg: only the pair a-b is off by more than 45."""
+    phases = dict(zip(LEGS, (0.0, 180.0, 180.0, 0.0)))
+    phases[a] += 30.0
+    phases[b] -= 30.0
+    return phases
 
 
 def _name_variants():
@@ -320,9 +334,31 @@ def _name_variants():
                 return name
         return "none"
 
+    def skipping(pair):
+        def namer(phases, tolerance=45.0):
+            for name, pattern in GAIT_PATTERNS:
+                if all(abs(float(wrap_deg((phases[b] - phases[a]) - (pattern[b] - pattern[a])))) <= tolerance
+                       for a, b in LEG_PAIRS if (a, b) != pair):
+                    return name
+            return "none"
+        return namer
+
+    def strictly_within(phases, tolerance=45.0):
+        return reference_name_gait(phases, tolerance - 1e-9)
+
+    def best_fit(phases, tolerance=45.0):
+        errors = {name: max(abs(float(wrap_deg((phases[b] - phases[a]) - (pattern[b] - pattern[a]))))
+                            for a, b in LEG_PAIRS) for name, pattern in GAIT_PATTERNS}
+        name = min(errors, key=errors.get)
+        return name if errors[name] <= tolerance else "none"
+
     return [
         ("compare all six pairs, not only each leg with LH: two legs can each be within the tolerance of LH "
          "and still be twice the tolerance apart from each other.", from_lh),
+    ] + [(f"your name_gait skips the pair {a}-{b}: compare all six pairs of legs.", skipping((a, b)))
+         for a, b in LEG_PAIRS] + [
+        ("a difference exactly at the tolerance fits: use <=, not <.", strictly_within),
+        ("return the *first* pattern in GAIT_PATTERNS that fits, not the one that fits best.", best_fit),
         ("wrap each angle difference into [-180, 180) before comparing it with the tolerance: 350 deg and "
          "-10 deg are the same phase.", unwrapped),
         ("compare phase *differences*, not the phases themselves: a gait shifted in time (every phase plus "

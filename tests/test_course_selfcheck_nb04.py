@@ -20,21 +20,21 @@ def problems(capsys) -> list[str]:
 
 def edited(old, new, count=-1):
     """The library's leg text with one edit: a typical mistake."""
-    return lambda body, leg: nb04.library_leg_urdf(body, leg).replace(old, new, count)
+    return lambda body, leg, *writers: nb04.library_leg_urdf(body, leg).replace(old, new, count)
 
 
-def rounded(body, leg):
+def rounded(body, leg, *writers):
     """A leg whose numbers are rounded (-0.105, not -0.10500000000000001): close enough for the check."""
     return re.sub(r"-?\d+\.\d{6,}", lambda m: f"{float(m.group()):.3f}", nb04.library_leg_urdf(body, leg))
 
 
 # -- one leg in URDF -------------------------------------------------------------------------------------
 def test_the_librarys_own_leg_passes():
-    assert nb04.check_leg_urdf(nb04.library_leg_urdf) is True
+    assert nb04.check_leg_urdf(lambda body, leg, *writers: nb04.library_leg_urdf(body, leg)) is True
 
 
 def test_a_leg_with_rounded_numbers_and_no_visual_passes():
-    def no_visual(body, leg):
+    def no_visual(body, leg, *writers):
         return re.sub(r"    <visual>.*?</visual>\n", "", rounded(body, leg), flags=re.S)
 
     assert '-0.105"' in rounded(PAPER_BODY, "RF") and nb04.check_leg_urdf(no_visual) is True
@@ -54,7 +54,7 @@ def test_a_wrong_number_or_type_is_named_with_where_it_comes_from(capsys, mistak
 
 
 def test_numbers_typed_in_for_the_paper_body_fail_on_a_body_with_other_numbers(capsys):
-    assert nb04.check_leg_urdf(lambda body, leg: nb04.library_leg_urdf(PAPER_BODY, leg)) is False
+    assert nb04.check_leg_urdf(lambda body, leg, *writers: nb04.library_leg_urdf(PAPER_BODY, leg)) is False
     assert problems(capsys)[0].startswith("a body with other numbers")
 
 
@@ -81,7 +81,7 @@ def test_a_joint_with_the_wrong_parent_is_named(capsys):
 
 
 def test_a_missing_contact_block_is_named(capsys):
-    def no_contact(body, leg):
+    def no_contact(body, leg, *writers):
         return re.sub(r"    <contact>.*?</contact>\n", "", nb04.library_leg_urdf(body, leg), flags=re.S)
 
     assert nb04.check_leg_urdf(no_contact) is False
@@ -95,7 +95,7 @@ def test_a_missing_inertia_element_is_named_before_pybullet_sees_it(capsys):
 
 
 def test_returning_nothing_asks_for_the_return(capsys):
-    assert nb04.check_leg_urdf(lambda body, leg: None) is False
+    assert nb04.check_leg_urdf(lambda body, leg, *writers: None) is False
     assert "return" in problems(capsys)[0]
 
 
@@ -108,6 +108,87 @@ def test_what_pybullet_reads_from_the_library_leg_is_the_bodys_numbers():
     hip, knee = nb04.loaded_leg(nb04._robot(PAPER_BODY, nb04.library_leg_urdf(PAPER_BODY, "RF")))
     assert (hip["joint"], hip["mass"], knee["capsule"].tolist()) == ("RF-hip", 0.2, [0.02, 0.02])
     assert hip["collision origin"].tolist() == [0.13, -0.08, PAPER_BODY.prox_center_z]
+
+
+def test_the_reference_leg_built_from_the_reference_link_and_joint_passes():
+    assert nb04.check_leg_urdf(nb04.reference_leg_urdf) is True
+
+
+def test_a_leg_with_its_hip_at_the_corner_fails_though_its_parts_are_right(capsys):
+    def hip_at_corner(body, leg, link_urdf, joint_urdf):
+        text = nb04.reference_leg_urdf(body, leg, link_urdf, joint_urdf)
+        x, y = body.leg_xy(leg)
+        return text.replace('<origin xyz="0 0 0"/>', f'<origin xyz="{x} {y} 0"/>', 1)
+
+    assert nb04.check_leg_urdf(hip_at_corner) is False
+    assert "joint origin" in problems(capsys)[0]
+
+
+# -- one link, one joint ---------------------------------------------------------------------------------
+def link_edited(old, new):
+    return lambda *args: nb04.reference_link_urdf(*args).replace(old, new)
+
+
+def test_the_reference_link_passes():
+    assert nb04.check_link_urdf(nb04.reference_link_urdf) is True
+
+
+def test_a_link_with_its_mass_at_the_capsule_centre_fails_as_quirk_3(capsys):
+    def centred(body, name, mass, length, radius, origin):
+        xyz = " ".join(str(v) for v in origin)
+        return nb04.reference_link_urdf(body, name, mass, length, radius, origin).replace(
+            "<inertial>\n", f'<inertial>\n      <origin xyz="{xyz}"/>\n')
+
+    assert nb04.check_link_urdf(centred) is False
+    assert "quirk 3" in problems(capsys)[0]
+
+
+@pytest.mark.parametrize("wrong, said", [
+    (lambda body, name, mass, length, radius, origin: nb04.reference_link_urdf(body, name, mass, radius, length,
+                                                                               origin), "capsule"),
+    (lambda body, name, mass, length, radius, origin: nb04.reference_link_urdf(body, name, 0.2, length, radius,
+                                                                               origin), "mass"),
+    (lambda body, name, mass, length, radius, origin: nb04.reference_link_urdf(body, name, mass, length, radius,
+                                                                               (0, 0, 0)), "collision origin"),
+])
+def test_a_link_taking_a_number_from_the_wrong_place_is_named(capsys, wrong, said):
+    assert nb04.check_link_urdf(wrong) is False
+    assert said in problems(capsys)[0]
+
+
+def test_a_link_without_the_contact_block_fails(capsys):
+    no_contact = lambda *args: re.sub(r"    <contact>.*?</contact>\n", "", nb04.reference_link_urdf(*args), flags=re.S)
+    assert nb04.check_link_urdf(no_contact) is False
+    assert "contact" in problems(capsys)[0]
+
+
+def test_the_reference_joint_passes():
+    assert nb04.check_joint_urdf(nb04.reference_joint_urdf) is True
+
+
+@pytest.mark.parametrize("wrong, said", [
+    (lambda *args: nb04.reference_joint_urdf(*args).replace('"0 1 0"', '"1 0 0"'), "axis"),
+    (lambda *args: nb04.reference_joint_urdf(*args).replace("continuous", "fixed"), "fixed"),
+    (lambda name, parent, child, origin: nb04.reference_joint_urdf(name, parent, child, (0, 0, 0)), "joint origin"),
+    (lambda name, parent, child, origin: nb04.reference_joint_urdf(name, child, parent, origin), "joins parent"),
+])
+def test_a_wrong_joint_is_named(capsys, wrong, said):
+    assert nb04.check_joint_urdf(wrong) is False
+    assert said in problems(capsys)[0]
+
+
+def test_a_passing_leg_is_built_from_the_students_passing_parts():
+    calls = []
+
+    def link(*args):
+        calls.append("link")
+        return nb04.reference_link_urdf(*args)
+
+    writer = nb04.use_leg_urdf(nb04.reference_leg_urdf, link, lambda *args: None)
+    calls.clear()
+    assert writer(PAPER_BODY, "RF") == nb04.reference_leg_urdf(PAPER_BODY, "RF", nb04.reference_link_urdf,
+                                                               nb04.reference_joint_urdf)
+    assert calls == ["link", "link"]
 
 
 # -- the joints' genes by name ------------------------------------------------------------------------------
@@ -145,8 +226,10 @@ def test_the_other_file_order_is_a_real_reordering():
 
 
 # -- fallbacks and the notebook ------------------------------------------------------------------------------
-@pytest.mark.parametrize("use, reference", [(nb04.use_leg_urdf, nb04.library_leg_urdf),
-                                            (nb04.use_genes_of_joints, nb04.reference_genes_of_joints)])
+@pytest.mark.parametrize("use, reference", [
+    (lambda fn: nb04.use_leg_urdf(fn, nb04.reference_link_urdf, nb04.reference_joint_urdf), nb04.library_leg_urdf),
+    (nb04.use_link_urdf, nb04.reference_link_urdf), (nb04.use_joint_urdf, nb04.reference_joint_urdf),
+    (nb04.use_genes_of_joints, nb04.reference_genes_of_joints)])
 def test_an_unfinished_stub_falls_back_to_the_reference_and_says_so(capsys, use, reference):
     def stub(*args):
         ...

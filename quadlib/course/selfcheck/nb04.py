@@ -1,6 +1,12 @@
 """Self-checks for notebook 04's exercises: one leg in URDF, and the joints' genes found by name.
 
-- ``check_leg_urdf(fn)``: ``fn(body, leg) -> str``, the URDF text of one leg of the paper's body
+- ``check_link_urdf(fn)``: ``fn(body, name, mass, length, radius, origin) -> str``, one leg link: its
+  ``<contact>``, a mass at the link frame (no inertial ``<origin>``, quirk 3), a capsule at ``origin``.
+  Loaded on quadlib's torso by a plain joint, PyBullet must read the reference link's numbers.
+- ``check_joint_urdf(fn)``: ``fn(name, parent, child, origin) -> str``, one joint: continuous, about y,
+  at ``origin`` in the parent's frame, no limits; PyBullet must read the reference joint's numbers.
+- ``check_leg_urdf(fn)``: ``fn(body, leg, link_urdf, joint_urdf) -> str`` (the check passes the reference
+  link and joint writers, so the leg is checked on its own), the URDF text of one leg of the paper's body
   (``Morphology`` in ``hip_mode="paper"``): its two links (``{leg}-prox``, ``{leg}-dist``) and two
   joints (``{leg}-hip``, ``{leg}-knee``). The check reads the XML, then loads the leg on quadlib's
   torso in a headless (DIRECT) PyBullet client, silenced, and compares what PyBullet made of it with
@@ -18,6 +24,7 @@ The library's URDF text is never changed here: the checks read it, they do not w
 from __future__ import annotations
 
 import contextlib
+import io
 import os
 import tempfile
 import xml.etree.ElementTree as ET
@@ -28,7 +35,8 @@ from quadlib.body.morphology import PAPER_BODY, PAPER_INDEX_OF_URDF_JOINT, URDF_
 from quadlib.course.selfcheck import check_function, yours_or_reference
 from quadlib.gait import GENE_NAMES, JOINT_NAMES, LEGS
 
-SOLVED_BY = ("to_urdf", "PAPER_INDEX_OF_URDF_JOINT", "URDF_LINKS")
+SOLVED_BY = ("to_urdf", "PAPER_INDEX_OF_URDF_JOINT", "URDF_LINKS", "reference_link_urdf", "reference_joint_urdf",
+             "reference_leg_urdf", "reference_genes_of_joints")
 
 # == one leg in URDF ====================================================================================
 LEG = "leg_urdf"
@@ -134,6 +142,7 @@ def _joint_row(p, client, body, j) -> dict:
         "joint": info[1].decode(), "link": info[12].decode(), "type": _JOINT_TYPES.get(info[2], str(info[2])),
         "limits": (info[8], info[9]), "axis": np.array(info[13]), "parent": info[16],
         "joint origin": np.array(info[14]), "mass": p.getDynamicsInfo(body, j, physicsClientId=client)[0],
+        "inertial origin": np.array(p.getDynamicsInfo(body, j, physicsClientId=client)[3]),
         "capsule": np.array(shape[0][3][:2]) if shape else np.zeros(2),
         "collision origin": np.array(shape[0][5]) if shape else np.zeros(3),
         "link position": np.array(p.getLinkState(body, j, computeForwardKinematics=True, physicsClientId=client)[4]),
@@ -163,6 +172,8 @@ _FIELD_HINTS = {
     "type": "the joint's type: continuous (a revolute joint without limits), as the paper's file",
     "limits": "the joint's limits: a continuous joint has none (a <limit> element locks or bounds it)",
     "link position": "where the link's frame lands (its joint's origin, chained from the torso)",
+    "inertial origin": "the <inertial> block: a <mass> and an <inertia>, no <origin>, so the mass sits at the "
+                       "link frame (quirk 3)",
 }
 
 
@@ -176,7 +187,8 @@ def _compare(mine: list[dict], ref: list[dict], body_label: str, leg: str) -> st
         if got["type"] != want["type"]:
             return (f"{body_label}, leg {leg}, {want['joint']}: PyBullet reads a {got['type']} joint, the library's "
                     f"body has a {want['type']} one. That comes from {_FIELD_HINTS['type']}.")
-        for key in ("mass", "capsule", "collision origin", "joint origin", "axis", "limits", "link position"):
+        for key in ("mass", "inertial origin", "capsule", "collision origin", "joint origin", "axis", "limits",
+                    "link position"):
             a, b = np.atleast_1d(np.asarray(got[key], dtype=float)), np.atleast_1d(np.asarray(want[key], dtype=float))
             if a.shape != b.shape or not np.allclose(a, b, atol=TOLERANCE, rtol=0):
                 return (f"{body_label}, leg {leg}, {want['joint']} / {want['link']}: PyBullet reads {key} "
@@ -189,7 +201,7 @@ def _leg_body(fn):
     def body(report):
         for body_numbers, label in ((PAPER_BODY, "the paper's body"), (OTHER_BODY, "a body with other numbers")):
             for leg in URDF_LEG_ORDER:
-                text = fn(body_numbers, leg)
+                text = fn(body_numbers, leg, reference_link_urdf, reference_joint_urdf)
                 if text is None:
                     return report.fail("your function returned None: did you forget the `return`?")
                 if not isinstance(text, str):
@@ -239,13 +251,215 @@ def settled_height(leg_writer, body=PAPER_BODY, steps: int = 200) -> float:
 
 
 def check_leg_urdf(leg_urdf) -> bool:
-    """Check the student's ``leg_urdf(body, leg) -> str``; prints what passes or what to fix."""
-    return check_function(LEG, leg_urdf, "leg_urdf(body, leg)", _leg_body)
+    """Check the student's ``leg_urdf(body, leg, link_urdf, joint_urdf) -> str``; prints what passes or what to fix."""
+    return check_function(LEG, leg_urdf, "leg_urdf(body, leg, link_urdf, joint_urdf)", _leg_body)
 
 
-def use_leg_urdf(leg_urdf):
-    """The leg writer the cells below use: the student's once it passes, else the library's own text."""
-    return yours_or_reference(LEG, leg_urdf, library_leg_urdf, check_leg_urdf)
+def use_leg_urdf(leg_urdf, link_urdf, joint_urdf):
+    """The leg writer ``(body, leg) -> str`` the cells below use.
+
+    The student's ``leg_urdf`` once it passes, built from their ``link_urdf`` and ``joint_urdf`` where each
+    passes (else the reference part); the library's own text while the leg does not pass.
+    """
+    chosen = yours_or_reference(LEG, leg_urdf, None, check_leg_urdf)
+    if chosen is None:
+        return library_leg_urdf
+    with contextlib.redirect_stdout(io.StringIO()):
+        link = link_urdf if check_link_urdf(link_urdf) else reference_link_urdf
+        joint = joint_urdf if check_joint_urdf(joint_urdf) else reference_joint_urdf
+    return lambda body, leg: leg_urdf(body, leg, link, joint)
+
+
+def reference_leg_urdf(body, leg: str, link_urdf, joint_urdf) -> str:
+    """One leg from a link writer and a joint writer: upper link, hip, lower link, knee (the file's order)."""
+    x, y = body.leg_xy(leg)
+    knee = (x, y, body.prox_center_z)  # the upper capsule's centre: its collision origin and the knee (quirk 2)
+    return (link_urdf(body, f"{leg}-prox", body.prox_mass, body.prox_length, body.prox_radius, knee)
+            + joint_urdf(f"{leg}-hip", "torso", f"{leg}-prox", (0, 0, 0))
+            + link_urdf(body, f"{leg}-dist", body.dist_mass, body.dist_length, body.dist_radius,
+                        (0, 0, body.dist_center_offset))
+            + joint_urdf(f"{leg}-knee", f"{leg}-prox", f"{leg}-dist", knee))
+
+
+# == one link, one joint =================================================================================
+LINK, JOINT = "link_urdf", "joint_urdf"
+INERTIA = '<inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/>'  # the paper's placeholders
+
+
+def _xyz(origin) -> str:
+    return " ".join(str(v) for v in origin)
+
+
+def reference_link_urdf(body, name: str, mass: float, length: float, radius: float, origin) -> str:
+    """A leg link: the body's <contact>, ``mass`` kg at the link frame, a capsule (m) centred at ``origin`` (m)."""
+    capsule = f'<capsule length="{length}" radius="{radius}"/>'
+    return (f'  <link name="{name}">\n    <contact>\n'
+            f'      <lateral_friction value="{body.lateral_friction}"/>\n'
+            f'      <inertia_scaling value="{body.inertia_scaling}"/>\n    </contact>\n'
+            f'    <inertial>\n      <mass value="{mass}"/>\n      {INERTIA}\n    </inertial>\n'
+            f'    <collision>\n      <origin xyz="{_xyz(origin)}"/>\n      <geometry>{capsule}</geometry>\n'
+            f'    </collision>\n  </link>\n')
+
+
+def reference_joint_urdf(name: str, parent: str, child: str, origin) -> str:
+    """A continuous joint about y from ``parent`` to ``child``, at ``origin`` (m) in the parent's frame."""
+    return (f'  <joint name="{name}" type="continuous">\n    <parent link="{parent}"/>\n'
+            f'    <child link="{child}"/>\n    <origin xyz="{_xyz(origin)}"/>\n    <axis xyz="0 1 0"/>\n'
+            f'  </joint>\n')
+
+
+def _link_cases():
+    """(what, body, name, mass, length, radius, origin): the paper's two links of RF and LH, other numbers."""
+    cases = []
+    for body, label in ((PAPER_BODY, "the paper's body"), (OTHER_BODY, "a body with other numbers")):
+        for leg in ("RF", "LH"):
+            x, y = body.leg_xy(leg)
+            cases.append((f"{label}, {leg}-prox", body, f"{leg}-prox", body.prox_mass, body.prox_length,
+                          body.prox_radius, (x, y, body.prox_center_z)))
+            cases.append((f"{label}, {leg}-dist", body, f"{leg}-dist", body.dist_mass, body.dist_length,
+                          body.dist_radius, (0.0, 0.0, body.dist_center_offset)))
+    return cases
+
+
+def _fixed_joint(child: str) -> str:
+    return (f'  <joint name="hold" type="continuous">\n    <parent link="torso"/>\n    <child link="{child}"/>\n'
+            f'    <origin xyz="0 0 0"/>\n    <axis xyz="0 1 0"/>\n  </joint>\n')
+
+
+def _text_problem(text, what: str) -> str | None:
+    if text is None:
+        return "your function returned None: did you forget the `return`?"
+    if not isinstance(text, str):
+        return f"return the URDF text of the {what} as one string; you returned a {type(text).__name__}."
+    try:
+        ET.fromstring(f"<robot>{text}</robot>")
+    except ET.ParseError as exc:
+        return (f"your text is not well-formed XML ({exc}). Check that every tag is closed "
+                "(<mass value=\"0.2\"/> or <link ...> ... </link>) and every value quoted.")
+    return None
+
+
+def _link_body(fn):
+    def body(report):
+        for label, body_numbers, name, mass, length, radius, origin in _link_cases():
+            text = fn(body_numbers, name, mass, length, radius, origin)
+            problem = _text_problem(text, "link")
+            if problem:
+                return report.fail(f"{label}: {problem}")
+            root = ET.fromstring(f"<robot>{text}</robot>")
+            links = root.findall("link")
+            if [link.get("name") for link in links] != [name] or root.findall("joint"):
+                return report.fail(f"{label}: link_urdf writes one <link name=\"{name}\"> and nothing else; yours "
+                                   f"has links {[link.get('name') for link in links]} and "
+                                   f"{len(root.findall('joint'))} joints.")
+            for path in ("contact/lateral_friction", "contact/inertia_scaling", "inertial/mass", "inertial/inertia",
+                         "collision/geometry/capsule", "collision/origin"):
+                if links[0].find(path) is None:
+                    return report.fail(f"{label}: link_urdf's link needs <{path.replace('/', '> <')}> "
+                                       "(see the torso's link).")
+            if links[0].find("inertial/origin") is not None:
+                return report.fail(f"{label}: {_FIELD_HINTS['inertial origin']}; yours has an <origin> in it.")
+            contact = _contact(text, name)[name]
+            wanted = (body_numbers.lateral_friction, body_numbers.inertia_scaling)
+            if contact != wanted:
+                return report.fail(f"{label}: the <contact> block is the torso's, lateral_friction {wanted[0]:.4g} "
+                                   f"and inertia_scaling {wanted[1]:.4g} (body.lateral_friction, "
+                                   f"body.inertia_scaling); yours: {contact}.")
+            try:
+                mine = loaded_leg(_robot(body_numbers, text + _fixed_joint(name)))
+            except Exception as exc:  # pybullet.error: PyBullet's parser refused the file
+                return report.fail(f"{label}: PyBullet could not load your link ({exc}).")
+            ref = loaded_leg(_robot(body_numbers, reference_link_urdf(body_numbers, name, mass, length, radius,
+                                                                      origin) + _fixed_joint(name)))
+            for key in ("mass", "inertial origin", "capsule", "collision origin"):
+                a, b = np.asarray(mine[0][key], dtype=float), np.asarray(ref[0][key], dtype=float)
+                if a.shape != b.shape or not np.allclose(a, b, atol=TOLERANCE, rtol=0):
+                    return report.fail(f"{label}: PyBullet reads your link's {key} as {_numbers(a)}, it should be "
+                                       f"{_numbers(b)}. That comes from {_FIELD_HINTS[key]}.")
+        report.expect(True, "PyBullet reads each link's mass (at the link frame), capsule and capsule centre from "
+                            "your text, for the paper's links and for a body with other numbers.", "")
+        report.expect(True, "every link carries the torso's <contact> block.", "")
+    return body
+
+
+def _numbers(values) -> str:
+    return "(" + ", ".join(f"{float(v):.4g}" for v in np.atleast_1d(values)) + ")"
+
+
+def check_link_urdf(link_urdf) -> bool:
+    """Check the student's ``link_urdf(body, name, mass, length, radius, origin) -> str``."""
+    return check_function(LINK, link_urdf, "link_urdf(body, name, mass, length, radius, origin)", _link_body)
+
+
+def use_link_urdf(link_urdf):
+    """The link writer the cells below use: the student's once it passes, else the reference."""
+    return yours_or_reference(LINK, link_urdf, reference_link_urdf, check_link_urdf)
+
+
+def _joint_cases():
+    """(what, name, parent, child, origin): a hip and a knee of the paper's body, and a knee elsewhere."""
+    x, y = PAPER_BODY.leg_xy("RF")
+    return [("RF-hip", "RF-hip", "torso", "RF-prox", (0, 0, 0)),
+            ("RF-knee", "RF-knee", "RF-prox", "RF-dist", (x, y, PAPER_BODY.prox_center_z)),
+            ("a knee at (0.2, 0.1, -0.3)", "LH-knee", "LH-prox", "LH-dist", (0.2, 0.1, -0.3))]
+
+
+def _joint_robot(name, parent, child, origin, joint_text) -> str:
+    """Torso, the parent link (held at the torso if it is not the torso), the joint, the child link."""
+    parts = ""
+    if parent != "torso":
+        parts += reference_link_urdf(PAPER_BODY, parent, 0.2, 0.05, 0.02, (0, 0, -0.1)) + _fixed_joint(parent)
+    parts += joint_text + reference_link_urdf(PAPER_BODY, child, 0.2, 0.02, 0.02, (0, 0, -0.08))
+    return _robot(PAPER_BODY, parts)
+
+
+def _joint_body(fn):
+    def body(report):
+        for label, name, parent, child, origin in _joint_cases():
+            text = fn(name, parent, child, origin)
+            problem = _text_problem(text, "joint")
+            if problem:
+                return report.fail(f"{label}: {problem}")
+            root = ET.fromstring(f"<robot>{text}</robot>")
+            joints = root.findall("joint")
+            if [j.get("name") for j in joints] != [name] or root.findall("link"):
+                return report.fail(f"{label}: joint_urdf writes one <joint name=\"{name}\" ...> and nothing else; "
+                                   f"yours has joints {[j.get('name') for j in joints]} and "
+                                   f"{len(root.findall('link'))} links.")
+            for tag in ("parent", "child", "origin", "axis"):
+                if joints[0].find(tag) is None:
+                    return report.fail(f"{label}: joint_urdf's joint needs a <{tag} .../> element.")
+            got = (joints[0].find("parent").get("link"), joints[0].find("child").get("link"))
+            if got != (parent, child):
+                return report.fail(f"{label}: the joint joins parent {parent} to child {child}; yours joins "
+                                   f"{got[0]} to {got[1]}.")
+            try:
+                mine = loaded_leg(_joint_robot(name, parent, child, origin, text))[-1]
+            except Exception as exc:  # pybullet.error
+                return report.fail(f"{label}: PyBullet could not load your joint ({exc}).")
+            ref = loaded_leg(_joint_robot(name, parent, child, origin,
+                                          reference_joint_urdf(name, parent, child, origin)))[-1]
+            if mine["type"] != ref["type"]:
+                return report.fail(f"{label}: PyBullet reads a {mine['type']} joint; it should be {ref['type']}. "
+                                   f"That comes from {_FIELD_HINTS['type']}.")
+            for key in ("joint origin", "axis", "limits"):
+                a, b = np.asarray(mine[key], dtype=float), np.asarray(ref[key], dtype=float)
+                if not np.allclose(a, b, atol=TOLERANCE, rtol=0):
+                    return report.fail(f"{label}: PyBullet reads your joint's {key} as {_numbers(a)}, it should be "
+                                       f"{_numbers(b)}. That comes from {_FIELD_HINTS[key]}.")
+        report.expect(True, "PyBullet reads a continuous joint about y, without limits, at the origin given, "
+                            "joining the parent and child given, for a hip, a knee and a joint elsewhere.", "")
+    return body
+
+
+def check_joint_urdf(joint_urdf) -> bool:
+    """Check the student's ``joint_urdf(name, parent, child, origin) -> str``."""
+    return check_function(JOINT, joint_urdf, "joint_urdf(name, parent, child, origin)", _joint_body)
+
+
+def use_joint_urdf(joint_urdf):
+    """The joint writer the cells below use: the student's once it passes, else the reference."""
+    return yours_or_reference(JOINT, joint_urdf, reference_joint_urdf, check_joint_urdf)
 
 
 # == the joints' genes, by name =========================================================================

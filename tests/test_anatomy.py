@@ -112,3 +112,29 @@ def test_the_settled_still_is_a_picture():
     image = settled_still(camera=Camera(width=64, height=48))
     assert image.shape == (48, 64, 3) and image.dtype == np.uint8
     assert image.std() > 0
+
+
+def test_the_joint_angle_slider_titles_each_body_with_its_feet_heights():
+    import matplotlib.pyplot as plt
+
+    from quadlib.viz.anatomy import draw_joint_angles
+
+    figure = draw_joint_angles(hip_deg=20.0, knee_deg=0.0)
+    titles = [ax.get_title() for ax in figure.axes]
+    plt.close(figure)
+    paper_lf = leg_pose(PAPER_BODY, "LF", np.radians(20.0)).foot[2]
+    assert titles[0].startswith("paper:") and f"LF foot z = {paper_lf:+.3f} m" in titles[0]
+    assert titles[1].startswith("conventional:")
+
+
+def test_the_joint_angle_slider_keeps_its_axes_as_the_angles_change():
+    import matplotlib.pyplot as plt
+
+    from quadlib.viz.anatomy import draw_joint_angles
+
+    limits = []
+    for hip in (-40.0, 40.0):
+        figure = draw_joint_angles(hip_deg=hip, knee_deg=60.0)
+        limits.append([(ax.get_xlim(), ax.get_ylim()) for ax in figure.axes])
+        plt.close(figure)
+    assert limits[0] == limits[1]

@@ -148,3 +148,25 @@ def settled_still(morphology: Morphology = PAPER_BODY, camera=None) -> np.ndarra
     camera = camera or Camera(width=400, height=300, distance=0.8, yaw=35.0, pitch=-20.0)
     rollout = simulate("boogie", steps=SETTLE_STEPS, morphology=morphology, frame_every=1, camera=camera)
     return rollout.frames[0]
+
+
+def draw_joint_angles(hip_deg: float = 0.0, knee_deg: float = 0.0, bodies=(PAPER_BODY, CONVENTIONAL_BODY)):
+    """Side views of ``bodies`` with every hip at ``hip_deg`` and every knee at ``knee_deg`` (deg, pybullet's sign).
+
+    The slider of notebook 04: each title gives the LF and LH foot tips' heights (m, torso frame), so
+    the reader sees one hip turn lift one foot and lower the other on the paper's body. Fixed axes,
+    so the picture does not jump as the angles change. Returns the Figure.
+    """
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(bodies), figsize=(5 * len(bodies), 3.3), layout="constrained", squeeze=False)
+    hip, knee = np.radians(hip_deg), np.radians(knee_deg)
+    for ax, body in zip(axes[0], bodies):
+        draw_body(body, "side", ax=ax, hip_angle_deg=hip_deg, knee_angle_deg=knee_deg, sweep_deg=0, legend=False)
+        z = {leg: leg_pose(body, leg, hip, knee).foot[2] for leg in ("LF", "LH")}
+        ax.set_title(f"{body.hip_mode}: LF foot z = {z['LF']:+.3f} m, LH foot z = {z['LH']:+.3f} m",
+                     fontsize="medium")
+        reach = body.torso_length / 2 + body.prox_height + body.dist_height + 0.02
+        ax.set_xlim(-reach, reach)
+        ax.set_ylim(-body.prox_height - body.dist_height - 0.1, body.torso_height / 2 + 0.08)
+    return fig

@@ -49,7 +49,7 @@ PERTURBATION_RANGES = {  # uniform ranges (our choice): the ground's friction, t
 TRAIN_WORLDS = 4  # K: perturbed worlds per robust evaluation
 HELD_OUT_WORLDS = 30
 HELD_OUT_SEED = 2024  # the held-out worlds' seed: the same for every gait compared
-_NOMINAL_VALUES = {"ground_friction": PLANE_FRICTION, "torso_mass": 1.0, "prox_mass": 1.0, "dist_mass": 1.0}
+NOMINAL_VALUES = {"ground_friction": PLANE_FRICTION, "torso_mass": 1.0, "prox_mass": 1.0, "dist_mass": 1.0}
 
 
 def draw_perturbations(rng: np.random.Generator, k: int, ranges: dict | None = None) -> tuple[Perturbation, ...]:
@@ -59,8 +59,8 @@ def draw_perturbations(rng: np.random.Generator, k: int, ranges: dict | None = N
     if unknown:
         raise ConfigError(f"unknown perturbation field(s) {unknown}; fields are {sorted(PERTURBATION_RANGES)}")
     names = list(PERTURBATION_RANGES)
-    low = np.array([ranges.get(n, (_NOMINAL_VALUES[n],) * 2)[0] for n in names])
-    high = np.array([ranges.get(n, (_NOMINAL_VALUES[n],) * 2)[1] for n in names])
+    low = np.array([ranges.get(n, (NOMINAL_VALUES[n],) * 2)[0] for n in names])
+    high = np.array([ranges.get(n, (NOMINAL_VALUES[n],) * 2)[1] for n in names])
     draws = low + rng.random((int(k), len(names))) * (high - low)
     return tuple(Perturbation(dict(zip(names[1:], map(float, row[1:]))), ground_friction=float(row[0]))
                  for row in draws)

@@ -200,3 +200,10 @@ def test_a_failed_pool_is_checked_again(capsys, monkeypatch):
     monkeypatch.setattr(nb06, "probe_batch", probe_again)
     assert nb06.check_evaluate_in_pool(serial_list) is False
     assert "the probe ran again" in capsys.readouterr().out
+
+
+def test_first_generation_feedback_names_the_students_function_not_a_library_helper(capsys):
+    nb06.check_first_generation(lambda history, threshold: -1)
+    out = capsys.readouterr().out
+    assert out.startswith("first_generation: not yet.")
+    assert "first_generation_beating" not in out

@@ -42,7 +42,7 @@ from quadlib.course.selfcheck import check_function, yours_or_reference
 SOLVED_BY = ("PoolEvaluator", "ExecutorEvaluator", "DaskEvaluator", "make_evaluator", "run_chunks",
              "first_generation_beating")
 
-TITLE = "first_generation_beating"
+TITLE = "first_generation"  # the student's function, as the feedback names it
 
 
 def record(generation: int, best, mean=None) -> dict:

@@ -50,7 +50,11 @@ def compare_findings(result: dict, trot_fitness: float) -> list[str]:
 
 
 def coevolve_findings(result: dict) -> list[str]:
-    """Body+gait against gait only, seed by seed; what the winning bodies share; worlds built; wall times."""
+    """Body+gait against gait only, seed by seed; what the winning bodies share; worlds built.
+
+    No wall times: the saved runs were timed on a shared machine, so their seconds say nothing
+    about the method (the counts do).
+    """
     bests = _per_seed_best(result)
     co, alone = bests["body+gait"], bests["gait only"]
     seeds = sorted(co)
@@ -65,7 +69,7 @@ def coevolve_findings(result: dict) -> list[str]:
                  + ", ".join(f"{hips.count(m)} {m}" for m in sorted(set(hips))))
     built = [r for r in result["runs"] if r["label"] == "body+gait"]
     lines.append(f"new worlds: {_range([r['worlds_built'] for r in built], 0)} of {built[0]['evaluations']} "
-                 f"evaluations; wall time per run: {_range([r['elapsed_s'] for r in result['runs']], 0)} s")
+                 "evaluations")
     lines.append("each winner's gait on the paper's body: " + ", ".join(
         f"seed {b['seed']} {b['on_paper_body']['fitness']:.2f} m (on its own body {b['fitness']:.2f} m, "
         f"{b['body']['hip_mode']} hips)" for b in result["best_bodies"]))
@@ -94,8 +98,7 @@ def robust_findings(result: dict) -> list[str]:
         train = runs["robust"]["best_fitness"]
         lines.append(f"the robust winner scored {train:.2f} m on its {result['settings']['k']} training worlds and "
                      f"{held['robust GA']['fitness_summary']['mean']:.2f} m on the held-out ones")
-        lines.append("wall time: " + ", ".join(f"{label} arm {run['elapsed_s'] / 60:.1f} min"
-                                               for label, run in runs.items()))
+        lines.append(f"simulations: the robust arm ran {result['settings']['k']} per evaluation, the nominal arm 1")
     return lines
 
 

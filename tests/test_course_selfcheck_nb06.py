@@ -207,3 +207,9 @@ def test_first_generation_feedback_names_the_students_function_not_a_library_hel
     out = capsys.readouterr().out
     assert out.startswith("first_generation: not yet.")
     assert "first_generation_beating" not in out
+
+
+def test_first_generation_feedback_prints_plain_numbers_not_numpy_reprs(capsys):
+    nb06.check_first_generation(lambda history, threshold: np.int64(99))
+    out = capsys.readouterr().out
+    assert "got 99" in out and "np." not in out

@@ -111,6 +111,17 @@ def _mistakes():
     ]
 
 
+def _plain(value) -> str:
+    """A number as plain digits (never ``np.int64(3)``), None as None, anything else as its repr."""
+    if value is None or isinstance(value, bool):
+        return repr(value)
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return repr(value)
+    return f"{number:.4g}"
+
+
 def _explain(exc: Exception) -> str:
     if isinstance(exc, TypeError) and "NoneType" in str(exc):
         return ("your function compared None with a number: a generation whose simulations all blew up has "
@@ -150,7 +161,7 @@ def _body(fn):
                 return report.fail(message)
         for a, e, (description, _, threshold) in zip(answers, expected, cases()):
             if a != e:
-                return report.fail(f"for {description}: expected {e!r}, got {a!r}.")
+                return report.fail(f"for {description}: expected {_plain(e)}, got {_plain(a)}.")
         report.fail("return a whole number (the record's 'generation') or None.")
     return body
 

@@ -54,12 +54,16 @@ def robust_table(result: dict) -> str:
 
 
 def fidelity_table(agreement: list[dict]) -> str:
-    """Per setting: rank agreement with the default, speed-up, typical change of fitness."""
-    lines = [f"{'setting':>18}  {'Spearman':>8}  {'walkers':>8}  {'speed-up CPU':>12}  {'wall':>5}  "
+    """Per setting: rank agreement with the default, speed-up (CPU time), typical change of fitness.
+
+    No wall-time speed-up: the saved measurements ran on a shared machine, where wall time
+    counts the other work too; the CPU time of the one process that ran every setting in turn does not.
+    """
+    lines = [f"{'setting':>18}  {'Spearman':>8}  {'walkers':>8}  {'speed-up CPU':>12}  "
              f"{'median |change| (m)':>19}"]
     for row in agreement:
         lines.append(f"{row['label']:>18}  {_f(row['spearman']):>8}  {_f(row['spearman_walkers']):>8}  "
-                     f"{_f(row['speedup_cpu']):>12}  {_f(row['speedup_wall']):>5}  {_f(row['median_abs_change']):>19}")
+                     f"{_f(row['speedup_cpu']):>12}  {_f(row['median_abs_change']):>19}")
     return "\n".join(lines)
 
 

@@ -170,13 +170,15 @@ def test_the_marked_parents_tell_each_gene_s_origin():
 # -- roulette selection ----------------------------------------------------------------------------------
 def roulette_by_cumsum(rng, fitness):
     """Right in distribution, drawn another way than quadlib (rng.random and a cumulative sum)."""
-    weights = np.asarray(fitness, dtype=float) - np.min(fitness)
+    fitness = np.asarray(fitness, dtype=float)
+    finite = np.isfinite(fitness)
+    weights = np.where(finite, fitness - fitness[finite].min(), 0.0)
     chosen = []
     for _ in range(2):
         if weights.sum() > 0:
             i = int(np.searchsorted(np.cumsum(weights) / weights.sum(), rng.random(), side="right"))
         else:
-            left = [k for k in range(weights.size) if k not in chosen]
+            left = [k for k in range(weights.size) if k not in chosen and finite[k]]
             i = left[int(rng.integers(len(left)))]
         chosen.append(min(i, weights.size - 1))
         weights[chosen[-1]] = 0.0
@@ -232,6 +234,103 @@ def test_a_roulette_that_divides_zero_by_zero_is_told_to_draw_uniformly(capsys):
     assert problems(capsys)[0].startswith("with all fitnesses equal your code raised ValueError")
 
 
+def roulette_with(draw_first, draw_second=None):
+    """A roulette right in distribution whose draws come from ``draw(n, p)`` instead of the rng it is given."""
+    def roulette(rng, fitness):
+        weights = nb03.selection_weights(fitness)
+        i = int(draw_first(weights.size, weights / weights.sum()))
+        weights[i] = 0.0
+        return i, int((draw_second or draw_first)(weights.size, weights / weights.sum()))
+    return roulette
+
+
+@pytest.mark.parametrize("draw", [
+    lambda n, p: np.random.choice(n, p=p),
+    lambda n, p: random.choices(range(n), weights=p)[0]], ids=["global np.random", "Python's random"])
+def test_a_roulette_ignoring_its_generator_is_told_to_draw_from_it(capsys, draw):
+    assert nb03.check_roulette(roulette_with(draw)) is False
+    assert "draw with the rng you are given" in problems(capsys)[0]
+
+
+def test_a_roulette_with_a_generator_of_its_own_is_told_to_use_the_given_one(capsys):
+    last = {"rng": None, "own": None}  # holds the last rng, so a new one is always a new object
+
+    def roulette(rng, fitness):
+        if last["rng"] is not rng:  # a new rng: its own generator starts again at seed 0
+            last.update(rng=rng, own=np.random.default_rng(0))
+        rng.random()  # it touches the given rng, but draws from its own generator
+        return roulette_with(lambda n, p: last["own"].choice(n, p=p))(rng, fitness)
+
+    assert nb03.check_roulette(roulette) is False
+    assert "with seeds 3 and 4" in problems(capsys)[0]
+
+
+def roulette_from_weights(weights_of, finite_fallback=True):
+    """The skeleton's roulette with another weight rule (or a fallback that may pick a non-finite fitness)."""
+    def roulette(rng, fitness):
+        fitness = np.asarray(fitness, dtype=float)
+        weights, finite = weights_of(fitness), np.isfinite(fitness)
+        chosen = []
+        for _ in range(2):
+            if weights.sum() > 0:
+                i = int(rng.choice(weights.size, p=weights / weights.sum()))
+            else:
+                left = [k for k in range(weights.size) if k not in chosen and (finite[k] or not finite_fallback)]
+                i = left[int(rng.integers(len(left)))]
+            chosen.append(i)
+            weights[i] = 0.0
+        return tuple(chosen)
+    return roulette
+
+
+def test_a_roulette_that_gives_nan_and_inf_a_weight_picks_them_and_is_told(capsys):
+    def nan_blind(fitness):
+        finite = np.isfinite(fitness)
+        return np.where(finite, fitness - fitness[finite].min(), 1.0)
+
+    assert nb03.check_roulette(roulette_from_weights(nan_blind)) is False
+    assert "picked #[1, 3, 6]" in problems(capsys)[0]
+
+
+def test_a_roulette_whose_minimum_is_nan_is_told_to_use_the_finite_minimum(capsys):
+    assert nb03.check_roulette(roulette_from_weights(lambda fitness: fitness - np.min(fitness))) is False
+    message = problems(capsys)[0]
+    assert message.startswith("with fitness [3, nan, 1, inf, 2, 5, -inf] individual #")
+    assert "fitness minus the finite minimum (1)" in message
+
+
+def test_a_uniform_fallback_that_may_pick_a_nan_is_told_to_skip_it(capsys):
+    assert nb03.check_roulette(roulette_from_weights(nb03.selection_weights, finite_fallback=False)) is False
+    assert problems(capsys)[0].startswith("with fitness [0, nan, 5, 0] the second parent must be drawn uniformly")
+
+
+def roulette_by_rejection(rng, fitness):
+    """Right in distribution, drawn otherwise: the second parent re-drawn from all weights until it differs."""
+    weights = nb03.selection_weights(fitness)
+    finite = np.isfinite(np.asarray(fitness, dtype=float))
+    if weights.sum() == 0:
+        i, j = rng.choice(np.flatnonzero(finite), 2, replace=False)
+        return int(i), int(j)
+    i = int(rng.choice(weights.size, p=weights / weights.sum()))
+    if weights.sum() == weights[i]:  # nothing else has weight: uniform among the other finite ones
+        others = [k for k in np.flatnonzero(finite) if k != i]
+        return i, int(others[rng.integers(len(others))])
+    j = i
+    while j == i:
+        j = int(rng.choice(weights.size, p=weights / weights.sum()))
+    return i, j
+
+
+def test_a_roulette_drawn_by_rejection_passes_but_draws_other_pairs_than_quadlibs():
+    assert nb03.check_roulette(roulette_by_rejection) is True
+    assert not nb03.draws_like_reference(roulette_by_rejection)
+
+
+def test_rng_choice_and_a_cumulative_sum_draw_the_same_pairs_as_quadlib():
+    assert nb03.draws_like_reference(nb03.reference_roulette_pair)
+    assert nb03.draws_like_reference(roulette_by_cumsum)
+
+
 def test_the_exact_pair_shares_sum_to_one_each():
     first, second = nb03.pair_shares(nb03.ROULETTE_FITNESS)
     assert np.isclose(first.sum(), 1) and np.isclose(second.sum(), 1) and first[2] == second[2] == 0
@@ -272,6 +371,19 @@ def test_a_mutation_in_place_is_named(capsys):
 
     assert nb03.check_mutation(in_place) is False
     assert "in place" in problems(capsys)[0]
+
+
+def test_a_mutation_returning_the_parent_itself_when_nothing_mutates_is_told_to_copy(capsys):
+    def no_copy(rng, genome, bounds, rate):
+        if rng.random() < rate:
+            child = np.array(genome, dtype=float)
+            i = int(rng.integers(child.size))
+            child[i] = bounds.low[i] + rng.random() * bounds.width[i]
+            return child
+        return genome
+
+    assert nb03.check_mutation(no_copy) is False
+    assert "not a copy" in problems(capsys)[0]
 
 
 def test_an_unlisted_mutation_difference_names_the_child_and_gene(capsys):
@@ -327,6 +439,18 @@ def test_a_generation_of_the_wrong_size_names_the_parts(capsys):
 
     assert nb03.check_next_generation(too_small) is False
     assert "elites +" in problems(capsys)[0]
+
+
+def test_a_generation_with_n_children_halved_is_told_an_odd_count_needs_one_more_pair(capsys):
+    def halved(rng, population, fitness, config, select_pair, crossover, mutate):
+        pairs = [select_pair(rng, fitness) for _ in range(config.n_children // 2)]
+        children = [mutate(rng, child, config.bounds, config.mutation_rate)
+                    for i, j in pairs for child in crossover(rng, population[i], population[j])]
+        return np.concatenate([population[:config.n_elites], np.reshape(children, (-1, population.shape[1])),
+                               config.bounds.sample(rng, config.n_immigrants)])
+
+    assert nb03.check_next_generation(halved) is False
+    assert "(n_children + 1) // 2 pairs" in problems(capsys)[0]
 
 
 def test_an_unlisted_generation_difference_names_row_role_and_gene(capsys):

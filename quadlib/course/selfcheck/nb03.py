@@ -36,7 +36,7 @@ from __future__ import annotations
 import numpy as np
 
 from quadlib.bounds import GeneBounds
-from quadlib.evolution.operators import point_mutation, select_parents, two_cut_crossover
+from quadlib.evolution.operators import point_mutation, select_parents, selection_weights, two_cut_crossover
 from quadlib.course.selfcheck import check_function, yours_or_reference
 
 SOLVED_BY = ("select_parents", "selection_weights", "selection_probabilities", "two_cut_crossover",
@@ -247,6 +247,32 @@ ROULETTE = "roulette_pair"
 ROULETTE_DRAWS = 4000  # pairs per statistical test; a share's standard error is at most 0.008
 ROULETTE_TOLERANCE = 0.035  # about 4.5 standard errors: a right answer passes, a wrong rule does not
 ROULETTE_FITNESS = np.array([5.0, 2.0, 1.0, 3.0, 4.0, 2.5])  # one minimum (#2), shares all different
+ROULETTE_NONFINITE = np.array([3.0, np.nan, 1.0, np.inf, 2.0, 5.0, -np.inf])  # NaN and +/-inf: weight 0
+ROULETTE_SEEDS = (3, 4)  # two generators: the same seed twice must give the same pairs, the two seeds others
+
+
+def _num(x) -> str:
+    """A fitness as a plain number for a message (nan and inf included)."""
+    return f"{float(x):.4g}"
+
+
+def draws_like_reference(roulette_pair, pairs: int = 60) -> bool:
+    """True when ``roulette_pair`` draws quadlib's pairs from the same seeds, bit for bit.
+
+    The roulette check is statistical, so a right roulette may draw other numbers (``rng.random()``
+    and a cumulative sum, say); then a GA using it makes a different run than quadlib's.
+    """
+    cases = (ROULETTE_FITNESS, np.array([0.0, 0.0, 5.0, 0.0]), np.full(4, 1.5))
+    try:
+        for seed, fitness in enumerate(cases):
+            mine, ref = np.random.default_rng(seed), np.random.default_rng(seed)
+            for _ in range(pairs):
+                a = roulette_pair(mine, fitness.copy())
+                if tuple(int(v) for v in a) != reference_roulette_pair(ref, fitness.copy()):
+                    return False
+    except Exception:
+        return False
+    return True
 
 
 def reference_roulette_pair(rng: np.random.Generator, fitness) -> tuple[int, int]:
@@ -256,8 +282,11 @@ def reference_roulette_pair(rng: np.random.Generator, fitness) -> tuple[int, int
 
 
 def pair_shares(fitness) -> tuple[np.ndarray, np.ndarray]:
-    """Exact chance that each individual is the first, and the second, of a pair (fitness - min weights)."""
-    weights = np.asarray(fitness, dtype=float) - np.min(fitness)
+    """Exact chance that each individual is the first, and the second, of a pair (fitness - min weights).
+
+    NaN and inf fitness have weight 0, as in quadlib's selection.
+    """
+    weights = selection_weights(fitness)
     first = weights / weights.sum()
     second = np.array([sum(first[k] * weights[i] / (weights.sum() - weights[k])
                            for k in range(weights.size) if k != i) for i in range(weights.size)])
@@ -298,7 +327,7 @@ def _roulette_body(fn):
         picked = int(np.sum(pairs == worst))
         if not report.expect(picked == 0, f"the worst individual (#{worst}) is never picked: its weight "
                                           "fitness - min is 0.",
-                             f"the worst individual (#{worst}, fitness {fitness[worst]}) was picked {picked} times "
+                             f"the worst individual (#{worst}, fitness {_num(fitness[worst])}) was picked {picked} times "
                              f"in {ROULETTE_DRAWS} pairs. The paper's weight is fitness minus the generation's "
                              "minimum, so the worst has weight 0 and never breeds."):
             return
@@ -310,7 +339,7 @@ def _roulette_body(fn):
         if not report.expect(off[k] <= ROULETTE_TOLERANCE,
                              f"the first parent's shares over {ROULETTE_DRAWS} pairs match (fitness - min) / sum "
                              f"within {ROULETTE_TOLERANCE}.",
-                             f"individual #{k} (fitness {fitness[k]}) came first in {got_first[k]:.1%} of the pairs; "
+                             f"individual #{k} (fitness {_num(fitness[k])}) came first in {got_first[k]:.1%} of the pairs; "
                              f"with weights fitness - min it should be {first[k]:.1%}. Weights "
                              f"{(fitness - fitness.min()).tolist()}, probabilities weight / sum of weights."):
             return
@@ -322,8 +351,75 @@ def _roulette_body(fn):
                              f"{second[k]:.1%}. Draw the second parent with the same weights, the first parent's "
                              "set to 0 (and the rest divided by their new sum)."):
             return
-        _roulette_edges(fn, report)
+        if _roulette_generator(fn, report) and _roulette_edges(fn, report):
+            _roulette_nonfinite(fn, report)
     return body
+
+
+def _roulette_generator(fn, report) -> bool:
+    """roulette_pair draws from the rng it is given, only: the same seed gives the same pairs."""
+    runs = []
+    for seed in (ROULETTE_SEEDS[0], ROULETTE_SEEDS[0], ROULETTE_SEEDS[1]):
+        pairs, problem = _pairs(fn, ROULETTE_FITNESS, 200, seed=seed)
+        if problem:
+            return report.fail(problem)
+        runs.append(pairs)
+    rng = np.random.default_rng(ROULETTE_SEEDS[0])
+    before = rng.bit_generator.state
+    fn(rng, ROULETTE_FITNESS.copy())
+    drew = rng.bit_generator.state != before
+    if not report.expect(drew and np.array_equal(runs[0], runs[1]),
+                         "it draws from the rng it is given, only: the same seed gives the same 200 pairs.",
+                         "roulette_pair gave other pairs from the same seed (np.random.default_rng"
+                         f"({ROULETTE_SEEDS[0]}), twice)" + ("" if drew else ", and it drew nothing from that rng")
+                         + ": draw with the rng you are given (rng.choice, rng.integers), never np.random or "
+                         "Python's random module. Otherwise a GA using it cannot be repeated by its seed."):
+        return False
+    return report.expect(not np.array_equal(runs[0], runs[2]),
+                         "another seed gives other pairs.",
+                         f"roulette_pair gave the same 200 pairs with seeds {ROULETTE_SEEDS[0]} and "
+                         f"{ROULETTE_SEEDS[1]}: it must draw from the rng it is given, not from a generator of "
+                         "its own.")
+
+
+def _roulette_nonfinite(fn, report) -> bool:
+    """NaN and inf fitness (a simulation that blew up) count as the worst: weight 0, never picked."""
+    fitness = ROULETTE_NONFINITE
+    shown = "[" + ", ".join(_num(f) for f in fitness) + "]"
+    try:
+        with np.errstate(invalid="ignore"):
+            pairs, problem = _pairs(fn, fitness, ROULETTE_DRAWS, seed=5)
+    except Exception as exc:  # typically numpy's "probabilities contain NaN"
+        return report.fail(f"with fitness {shown} roulette_pair raised {type(exc).__name__}: {exc}. NaN and inf "
+                           "count as the worst, weight 0: take the minimum over the finite fitnesses "
+                           "(np.isfinite) and give the others weight 0.")
+    if problem:
+        return report.fail(f"with fitness {shown}: " + problem)
+    bad = sorted({int(k) for k in pairs.ravel() if not np.isfinite(fitness[k])})
+    if not report.expect(not bad, "NaN and inf fitnesses are never picked.",
+                         f"with fitness {shown} roulette_pair picked #{bad}, whose fitness is not a number or "
+                         "infinite: they count as the worst, weight 0 (np.isfinite), and the minimum is the "
+                         "minimum of the finite fitnesses."):
+        return False
+    first, _ = pair_shares(fitness)
+    got = np.bincount(pairs[:, 0], minlength=fitness.size) / ROULETTE_DRAWS
+    k = int(np.argmax(np.abs(got - first)))
+    if not report.expect(abs(got[k] - first[k]) <= ROULETTE_TOLERANCE,
+                         "with NaN and inf among them, the finite fitnesses keep their shares (weights minus "
+                         "the finite minimum).",
+                         f"with fitness {shown} individual #{k} came first in {got[k]:.1%} of the pairs; with "
+                         f"weights fitness minus the finite minimum ({_num(np.nanmin(fitness[np.isfinite(fitness)]))}) "
+                         f"it should be {first[k]:.1%}."):
+        return False
+    pairs, problem = _pairs(fn, np.array([0.0, np.nan, 5.0, 0.0]), 600, seed=6)
+    if problem:
+        return report.fail("with fitness [0, nan, 5, 0]: " + problem)
+    second = np.bincount(pairs[:, 1], minlength=4) / len(pairs)
+    return report.expect(second[1] == 0 and np.all(np.abs(second[[0, 3]] - 0.5) <= 0.07),
+                         "the uniform draw skips NaN and inf fitnesses too.",
+                         "with fitness [0, nan, 5, 0] the second parent must be drawn uniformly from #0 and #3, "
+                         "the finite ones not chosen yet; your second parents' shares: "
+                         f"{[round(float(s), 3) for s in second]}.")
 
 
 def _roulette_edges(fn, report):
@@ -355,7 +451,7 @@ def _roulette_edges(fn, report):
     if problem:
         return report.fail("when only one fitness is above the minimum: " + problem)
     second = np.bincount(pairs[:, 1], minlength=4) / len(pairs)
-    report.expect(np.all(pairs[:, 0] == 2) and second[2] == 0 and np.all(np.abs(second[[0, 1, 3]] - 1 / 3) <= 0.07),
+    return report.expect(np.all(pairs[:, 0] == 2) and second[2] == 0 and np.all(np.abs(second[[0, 1, 3]] - 1 / 3) <= 0.07),
                   "when only one individual is above the minimum it comes first, and the second is drawn "
                   "uniformly from the others (their weights are all 0).",
                   f"with fitness {lone.tolist()} the first parent must be #2 (the only weight above 0) and the "
@@ -424,12 +520,16 @@ def _mutants(fn, genome, bounds, rate, n: int, seed: int = 0):
         result = fn(rng, before, bounds, rate)
         if result is None:
             return None, "your function returned None: did you forget the `return`?"
-        child = np.asarray(result, dtype=float)
-        if child.shape != genome.shape:
-            return None, f"return the mutated genome (shape {genome.shape}); you returned shape {child.shape}."
         if not np.array_equal(before, genome):
             return None, ("your function changes the genome it was given (in place): copy it first "
                           "(np.array(genome, dtype=float)) and change the copy.")
+        if result is before or (isinstance(result, np.ndarray) and np.shares_memory(result, before)):
+            return None, ("when the child does not mutate, mutate returns the genome it was given, not a copy: "
+                          "start with child = np.array(genome, dtype=float) and return the child, so a change "
+                          "to it can never reach the parent.")
+        child = np.asarray(result, dtype=float)
+        if child.shape != genome.shape:
+            return None, f"return the mutated genome (shape {genome.shape}); you returned shape {child.shape}."
         out.append(child)
     return np.array(out), None
 
@@ -488,7 +588,7 @@ def _mutation_body(fn):
             g = int(np.flatnonzero(kids[k] != ref[k])[0])
             return report.fail(f"with rng = np.random.default_rng(0) and rate {rate}, your child {k} (counting from 0, "
                                f"one generator for all) differs from the reference's at gene {g} "
-                               f"({bounds.describe(g)}): yours {kids[k, g]!r}, the reference's {ref[k, g]!r}. The "
+                               f"({bounds.describe(g)}): yours {float(kids[k, g])!r}, the reference's {float(ref[k, g])!r}. The "
                                "reference draws u = rng.random(); if u < rate: i = rng.integers(len(genome)), then "
                                "genome[i] = low[i] + rng.random() * width[i].")
         report.expect(True, f"with the same seed it gives quadlib's children, bit for bit ({MUTATION_CHILDREN} "
@@ -531,16 +631,18 @@ def reference_next_generation(rng, population, fitness, config, select_pair, cro
 def _generation_mistakes():
     def interleaved(rng, population, fitness, config, select_pair, crossover, mutate):
         children = []
-        for _ in range(config.n_children // 2):
+        for _ in range((config.n_children + 1) // 2):
             i, j = select_pair(rng, fitness)
-            children += [mutate(rng, c, config.bounds, config.mutation_rate)
-                         for c in crossover(rng, population[i], population[j])]
-        return np.concatenate([population[:config.n_elites], children, config.bounds.sample(rng, config.n_immigrants)])
+            for c in crossover(rng, population[i], population[j]):
+                if len(children) < config.n_children:
+                    children.append(mutate(rng, c, config.bounds, config.mutation_rate))
+        return np.concatenate([population[:config.n_elites], np.reshape(children, (-1, population.shape[1])),
+                               config.bounds.sample(rng, config.n_immigrants)])
 
     def immigrants_first(rng, population, fitness, config, select_pair, crossover, mutate):
         immigrants = config.bounds.sample(rng, config.n_immigrants)
-        rest = reference_next_generation(rng, population, fitness, config.replace(pairs=config.pairs), select_pair,
-                                         crossover, mutate)[:config.n_elites + config.n_children]
+        rest = reference_next_generation(rng, population, fitness, config, select_pair, crossover,
+                                         mutate)[:config.n_elites + config.n_children]
         return np.concatenate([rest, immigrants])
 
     def unmutated(rng, population, fitness, config, select_pair, crossover, mutate):
@@ -570,8 +672,9 @@ def _generation_cases():
 
     paper = GAConfig.paper(frequency=0.12, mutation_rate=0.5)  # mutations show up in 6 seeds
     other = GAConfig.paper(frequency=0.12, population=12, elites=3, pairs=3, mutation_rate=0.5)
+    odd = GAConfig.paper(frequency=0.12, population=11, elites=2, pairs=5, mutation_rate=0.5)  # 9 children
     cases = []
-    for config in (paper, other):
+    for config in (paper, other, odd):
         population = config.bounds.sample(np.random.default_rng(21), config.population)
         fitness = np.sort(np.random.default_rng(22).random(config.population) * 6)[::-1]
         cases.append((config, population, fitness))
@@ -593,7 +696,10 @@ def _generation_body(fn):
                     return report.fail(f"with population {config.population}, {config.n_elites} elites and "
                                        f"{config.pairs} pairs the new population must have shape {population.shape} "
                                        f"({config.n_elites} elites + {config.n_children} children + "
-                                       f"{config.n_immigrants} immigrants); yours has {new.shape}.")
+                                       f"{config.n_immigrants} immigrants); yours has {new.shape}."
+                                       + (f" An odd number of children ({config.n_children}) needs "
+                                          "(n_children + 1) // 2 pairs, and only the first n_children of their "
+                                          "children are kept." if config.n_children % 2 else ""))
                 if not np.array_equal(given, population):
                     return report.fail("your function changes the population it was given: build a new array.")
                 ref = reference_next_generation(np.random.default_rng(seed), population, fitness, config,
@@ -603,7 +709,7 @@ def _generation_body(fn):
         if bad is None:
             return report.expect(True, "with the same seed and the reference operators it makes the library's "
                                        "next generation, row by row and bit for bit (elites, children, immigrants; "
-                                       "2 settings x 6 seeds).", "")
+                                       "3 settings, one with an odd number of children, x 6 seeds).", "")
         config, population, fitness, seed, new, ref = bad
         elites_ok = np.array_equal(new[:config.n_elites], population[:config.n_elites])
         if not report.expect(elites_ok, "", f"the first {config.n_elites} rows must be the elites: the best "
@@ -618,8 +724,8 @@ def _generation_body(fn):
         gene = int(np.flatnonzero(new[row] != ref[row])[0])
         report.fail(f"with rng = np.random.default_rng({seed}), population {config.population}, {config.n_elites} "
                     f"elites and {config.pairs} pairs, your new population first differs from the reference at row "
-                    f"{row}, {_role(row, config)}, gene {gene}: yours {new[row, gene]!r}, the reference's "
-                    f"{ref[row, gene]!r}. The order: elites; all pairs drawn; per pair the crossover, then each "
+                    f"{row}, {_role(row, config)}, gene {gene}: yours {float(new[row, gene])!r}, the reference's "
+                    f"{float(ref[row, gene])!r}. The order: elites; all pairs drawn; per pair the crossover, then each "
                     "child's mutation; then config.bounds.sample(rng, config.n_immigrants).")
     return body
 

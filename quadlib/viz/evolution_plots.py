@@ -147,8 +147,9 @@ def plot_swap_probability(measured=None, n_genes: int = 26, ax=None):
         ax.plot(np.arange(n_genes), measured, "ko", markersize=3, label="measured")
     ax.set_xlabel("gene index")
     ax.set_ylabel("P(child 1 gets it\nfrom parent 2)")
-    ax.set_title("which genes the crossover moves: the middle of the genome most, gene 0 never",
-                 fontsize="medium")
+    peak = int(np.argmax(exact))
+    ax.set_title(f"which genes the crossover moves: gene 0 never, gene {peak} most ({exact[peak]:.2f}), "
+                 f"the last gene {exact[-1]:.2f}", fontsize="medium")
     ax.legend(fontsize="small")
     return ax
 

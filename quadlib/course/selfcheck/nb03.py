@@ -4,10 +4,13 @@ The four exercises, each with its check, its ``use_...`` fallback (the cells bel
 go on with the student's function once it passes, else with the reference) and its reference:
 
 - ``check_roulette``: ``roulette_pair(rng, fitness) -> (i, j)``, fitness-proportional selection
-  with the paper's weights (fitness minus the generation's minimum), checked statistically
-  (section "roulette" below).
+  with the paper's weights (fitness minus the generation's minimum), checked statistically, then
+  for drawing from the given generator only (one seed, one run), NaN/inf fitness (weight 0) and
+  all-zero weights (section "roulette" below). ``draws_like_reference`` says whether it also
+  draws quadlib's pairs bit for bit (then a GA made of the student's parts is quadlib's run).
 - ``check_crossover``: the two-cut crossover, bit for bit (below).
-- ``check_mutation``: the paper's point mutation, bit for bit plus its statistics (section "mutation").
+- ``check_mutation``: the paper's point mutation, bit for bit plus its statistics, always a copy
+  (section "mutation").
 - ``check_next_generation``: elites, children, immigrants in the library's draw order
   (section "generation").
 

@@ -466,7 +466,8 @@ def test_an_unlisted_generation_difference_names_row_role_and_gene(capsys):
 # -- fallbacks, the library's GA, the notebook -------------------------------------------------------------
 @pytest.mark.parametrize("use, reference", [
     (nb03.use_roulette, nb03.reference_roulette_pair), (nb03.use_crossover, two_cut_crossover),
-    (nb03.use_mutation, point_mutation), (nb03.use_next_generation, nb03.reference_next_generation)])
+    (nb03.use_mutation, point_mutation), (nb03.use_next_generation, nb03.reference_next_generation),
+    (nb03.use_ga_loop, nb03.reference_run_ga)])
 def test_an_unfinished_stub_falls_back_to_the_reference_and_says_so(capsys, use, reference):
     def stub(*args):
         ...
@@ -497,3 +498,26 @@ def test_the_notebook_never_names_a_function_that_solves_its_exercises():
 
 def test_the_paper_bounds_used_by_the_checks_fix_only_the_frequency():
     assert GeneBounds.paper(frequency=0.12).fixed.tolist() == [True] + [False] * 25
+
+
+# -- the GA loop -------------------------------------------------------------------------------------------
+def test_the_reference_loop_passes_and_is_quadlibs_run():
+    assert nb03.check_ga_loop(nb03.reference_run_ga) is True
+
+
+def test_a_loop_that_simulates_the_elites_again_is_told_they_keep_their_fitness(capsys):
+    def resimulates(evaluate, config, generations, seed, breed):  # slices no elites off: simulates all 30
+        return nb03.reference_run_ga(evaluate, config.replace(elites=0), generations, seed, breed)
+
+    assert nb03.check_ga_loop(resimulates) is False
+    assert "the elites keep their fitness" in problems(capsys)[0]
+
+
+def test_a_loop_that_records_the_worst_first_is_told_to_sort_best_first(capsys):
+    def worst_first(evaluate, config, generations, seed, breed):  # sorts -fitness best first: the worst first
+        curves = nb03.reference_run_ga(lambda genomes: -np.asarray(evaluate(genomes)), config, generations, seed, breed)
+        return {**curves, "best": [-b for b in curves["best"]], "mean": [-m for m in curves["mean"]]}
+
+    assert nb03.check_ga_loop(worst_first) is False
+    message = problems(capsys)[0]
+    assert "at generation 0" in message and "np.argsort(-fitness" in message

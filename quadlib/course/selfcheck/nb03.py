@@ -753,3 +753,105 @@ def library_ga_curve(spec, config, generations: int, seed: int, evaluator=None) 
 
     result = evolve(spec, config, generations=generations, seed=seed, evaluator=evaluator, stream=None)
     return {**history_curves(result.history), "best_genome": result.best_genome, "best_fitness": result.best_fitness}
+
+
+# == the GA loop ===========================================================================================
+# run_ga(evaluate, config, generations, seed, breed) -> curves: the first population drawn from
+# default_rng(seed) and simulated; then per generation: sort best first (stable), record best and mean,
+# breed the next population and simulate only its rows after the elites. With quadlib's parts it is
+# quadlib's run (``library_ga_curve``), generation for generation.
+LOOP = "run_ga"
+LOOP_CASES = ((dict(), 6, 1), (dict(population=12, elites=3, pairs=3, mutation_rate=0.3), 5, 2))
+
+
+def reference_run_ga(evaluate, config, generations: int, seed, breed) -> dict:
+    """The paper's GA as a loop: best and mean fitness per generation, the best genome and its fitness.
+
+    evaluate(genomes (k, 26)) -> k fitnesses; breed(rng, population, fitness) -> the next population,
+    elites first. The elites keep their fitness: only the rows after them are simulated.
+    """
+    rng = np.random.default_rng(seed)
+    population = config.bounds.sample(rng, config.population)
+    fitness = np.asarray(evaluate(population), dtype=float)
+    curves = {"evaluations": [], "best": [], "mean": []}
+    evaluations = len(population)
+    for generation in range(generations):
+        order = np.argsort(-fitness, kind="stable")  # best first
+        population, fitness = population[order], fitness[order]
+        curves["evaluations"].append(evaluations)
+        curves["best"].append(float(fitness[0]))
+        curves["mean"].append(float(fitness.mean()))
+        if generation + 1 < generations:
+            population = breed(rng, population, fitness)
+            new = population[config.n_elites:]
+            fitness = np.concatenate([fitness[:config.n_elites], np.asarray(evaluate(new), dtype=float)])
+            evaluations += len(new)
+    return {**curves, "best_genome": population[0], "best_fitness": float(fitness[0])}
+
+
+def _loop_case(changes: dict):
+    """A config, a sphere-world evaluate that records how many genomes each call simulates, and breed."""
+    from quadlib.evolution.config import GAConfig
+    from quadlib.worlds.toy import SphereWorld
+
+    config, world, calls = GAConfig.paper(frequency=0.12, **changes), SphereWorld(), []
+
+    def evaluate(genomes):
+        genomes = np.asarray(genomes, dtype=float)
+        calls.append(len(genomes))
+        return np.array([world.final_position(g)[0] for g in genomes])
+
+    def breed(rng, population, fitness):
+        return reference_next_generation(rng, population, fitness, config, reference_roulette_pair,
+                                         two_cut_crossover, point_mutation)
+    return config, evaluate, breed, calls
+
+
+def _loop_body(fn):
+    def body(report):
+        from quadlib.evolution import WorldSpec
+
+        for changes, generations, seed in LOOP_CASES:
+            config, evaluate, breed, calls = _loop_case(changes)
+            result = fn(evaluate, config, generations, seed, breed)
+            if not isinstance(result, dict) or not {"evaluations", "best", "mean"} <= set(result):
+                return report.fail("run_ga must return the dict of curves ({'evaluations': [...], 'best': [...], "
+                                   f"'mean': [...], ...}}); it returned {type(result).__name__}.")
+            expected = [config.population] + [config.population - config.n_elites] * (generations - 1)
+            if not report.expect(calls == expected, "",
+                                 f"with population {config.population} and {config.n_elites} elites, run_ga "
+                                 f"simulated {calls} genomes per generation; expected {expected}: the whole first "
+                                 "population, then only the rows after the elites (the elites keep their "
+                                 "fitness)."):
+                return
+            ref = library_ga_curve(WorldSpec("sphere"), config, generations, seed)
+            best = [float(b) for b in result["best"]]
+            if best != ref["best"]:
+                g = next((k for k, (a, b) in enumerate(zip(best, ref["best"])) if a != b), min(len(best),
+                                                                                                len(ref["best"])))
+                hint = ("sort best first, with np.argsort(-fitness, kind='stable'), and reorder population and fitness "
+                        "alike" if g == 0 else "sort best first each generation, before recording and breeding")
+                return report.fail(f"with seed {seed}, run_ga's best fitness first differs from quadlib's at "
+                                   f"generation {g}" + (f": yours {best[g]:.6g}, quadlib's {ref['best'][g]:.6g}"
+                                                        if g < min(len(best), len(ref["best"])) else
+                                                        f": yours has {len(best)} generations, quadlib's "
+                                                        f"{len(ref['best'])}") + f". {hint}.")
+            if not report.expect([int(e) for e in result["evaluations"]] == ref["evaluations"]
+                                 and np.allclose(result["mean"], ref["mean"]), "",
+                                 f"the best fitness is right, but run_ga's evaluations {list(result['evaluations'])} "
+                                 f"or means differ from quadlib's ({ref['evaluations']}): record the simulations "
+                                 "so far and the sorted population's mean, each generation."):
+                return
+        report.expect(True, f"with quadlib's parts it makes quadlib's run, generation for generation "
+                            f"({len(LOOP_CASES)} settings), simulating only the new genomes.", "")
+    return body
+
+
+def check_ga_loop(run_ga) -> bool:
+    """Check the student's ``run_ga(evaluate, config, generations, seed, breed)``; prints what passes or what to fix."""
+    return check_function(LOOP, run_ga, "run_ga(evaluate, config, generations, seed, breed)", _loop_body)
+
+
+def use_ga_loop(run_ga):
+    """The GA loop the cells below use: the student's once it passes, else the reference."""
+    return yours_or_reference(LOOP, run_ga, reference_run_ga, check_ga_loop)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from importlib import resources
 from numbers import Real
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -465,8 +465,3 @@ def check_simulatable(gait: Gait) -> Gait:
         raise GaitError(f"{describe_gene(0)} is {gait.frequency} rad/step: every joint holds one angle and "
                         "nothing walks; a gait to simulate needs frequency > 0")
     return gait
-
-
-def stack_genes(gaits: Iterable) -> np.ndarray:
-    """(n, 26) array from gaits or vectors."""
-    return np.stack([as_gait(g).genes for g in gaits])

@@ -1,5 +1,7 @@
 """``quadlib``'s top level: the version, the commands it lists, and the bounds every sub-command shares."""
 
+import argparse
+
 import pytest
 
 from quadlib import __version__
@@ -42,7 +44,7 @@ def test_the_lowest_step_count_is_the_settle_of_both_worlds():
 
 @pytest.mark.parametrize("text", ["199", "144001", "1e3", "", "-5"])
 def test_steps_outside_the_bounds_are_refused_naming_them(text):
-    with pytest.raises(Exception, match=r"in 200\.\.144000"):
+    with pytest.raises(argparse.ArgumentTypeError, match=r"in 200\.\.144000"):
         args.steps(text)
 
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from quadlib.bounds import GeneBounds
-from quadlib.errors import ConfigError
+from quadlib.errors import ConfigError, PhysicsError
 from quadlib.evolution import Limits, SerialEvaluator, WorldSpec, evolve
 from quadlib.evolution.methods import EVOLVE_METHODS, TROT_FITNESS, method_settings
 from quadlib.evolution.screening import ScreenedEvaluator
@@ -41,7 +41,7 @@ def test_a_screened_rollout_that_stops_holds_the_first_steps_of_the_full_one(wor
 
 
 def test_a_check_step_outside_the_episode_is_refused(world):
-    with pytest.raises(Exception, match="check_step"):
+    with pytest.raises(PhysicsError, match="check_step"):
         world.final_position_screened(genomes(1)[0], 500, 100, keep=lambda p: True)
 
 

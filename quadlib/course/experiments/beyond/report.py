@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from quadlib.io import floats_from_json
 from quadlib.viz.experiment_plots import curves_by_label
 
 
@@ -67,8 +66,3 @@ def best_of(result: dict, label: str) -> dict:
     """The saved run with the highest best fitness among those labelled ``label``."""
     runs = [r for r in result["runs"] if r["label"] == label]
     return max(runs, key=lambda r: -np.inf if r["best_fitness"] is None else r["best_fitness"])
-
-
-def final_bests(result: dict, label: str) -> np.ndarray:
-    """Each seed's best fitness for one label."""
-    return np.array([np.nanmax(floats_from_json(r["fitness"])) for r in result["runs"] if r["label"] == label])

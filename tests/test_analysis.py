@@ -27,6 +27,9 @@ def close_figures():
     plt.close("all")
 
 
+SIX_PAIRS = ("LH-LF", "RH-RF", "LH-RF", "LF-RH", "LH-RH", "LF-RF")  # every pair of the four legs
+
+
 # -- naming textbook patterns -------------------------------------------------------------
 @pytest.mark.parametrize("pattern", ["pronk", "pace", "trot", "bound"])
 def test_a_perfect_pattern_is_named_for_itself(pattern):
@@ -42,6 +45,7 @@ def test_legs_that_do_not_move_are_named_none_and_the_reason_says_so():
 def test_legs_moving_at_random_are_named_none_for_incoherence():
     verdict = classify_rollout(synthetic_rollout("trot", hip_amplitude_deg=0.0, noise_deg=10.0, seed=1))
     assert verdict.name == "none"
+    assert sorted(reason.split()[0] for reason in verdict.reasons) == sorted(SIX_PAIRS)
     assert all("incoherent" in reason for reason in verdict.reasons)
 
 
@@ -84,6 +88,7 @@ def test_pair_phase_differences_follow_the_genes_convention():
     phases = (0, 90, 200, 330)
     cp = coupling(synthetic_rollout(phases), signal="hip")
     commanded = phase_differences(synthetic_rollout(phases).gait, "prox")
+    assert sorted(pc.label for pc in cp.pairs) == sorted(SIX_PAIRS)
     for pc in cp.pairs:
         assert pc.phase_diff_deg == pytest.approx(commanded[pc.label], abs=0.5)
 
@@ -163,7 +168,9 @@ def test_debouncing_merges_a_one_sample_flicker():
 
 def test_contacts_land_once_per_commanded_cycle():
     rollout = synthetic_rollout("trot", frequency=0.1)
-    for value in contact_stride_frequency(rollout).values():
+    measured = contact_stride_frequency(rollout)
+    assert sorted(measured) == ["LF", "LH", "RF", "RH"]
+    for value in measured.values():
         assert value == pytest.approx(hz(0.1), rel=0.01)
 
 

@@ -20,7 +20,9 @@ def test_other_seeds_draw_other_perturbations():
 
 
 def test_every_perturbation_lies_in_its_range():
-    for pert in draw_perturbations(np.random.default_rng(0), 50):
+    perts = draw_perturbations(np.random.default_rng(0), 50)
+    assert len(perts) == 50
+    for pert in perts:
         for name, (low, high) in PERTURBATION_RANGES.items():
             value = pert.ground_friction if name == "ground_friction" else pert.factor(name)
             assert low <= value <= high
@@ -46,7 +48,7 @@ def test_the_saved_robust_results_train_perturbations_still_load():
 
     saved = load_result("robust")["settings"]["train_perturbations"]
     perts = [Perturbation.from_dict(d) for d in saved]
-    assert len(perts) == len(saved) and all(0.25 <= p.ground_friction <= 0.75 for p in perts)
+    assert saved and len(perts) == len(saved) and all(0.25 <= p.ground_friction <= 0.75 for p in perts)
     assert [Perturbation.from_dict(p.to_dict()) for p in perts] == perts
 
 

@@ -52,6 +52,7 @@ def test_a_generation_is_elites_children_then_immigrants():
     parents = ga.population.copy()
     asked = ga.ask()
     children, immigrants = asked[:18], asked[18:]
+    assert len(immigrants) == 10  # the paper's 30: 2 elites, 9 pairs of children, 10 immigrants
     for child in children:  # every gene comes from some parent (except a rare mutation)
         from_parents = [np.isin(child[i], parents[:, i]) for i in range(N_GENES)]
         assert sum(from_parents) >= N_GENES - 1

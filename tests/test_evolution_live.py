@@ -174,7 +174,7 @@ def test_a_saved_live_runs_best_fitness_is_what_quadlib_simulate_gives(capsys):
 def test_saved_runs_are_grouped_by_method_and_carry_their_command_and_budget():
     from quadlib.course.experiments.live import saved_runs, success_rate
     runs = saved_runs()
-    assert "live" in runs and all(r.config["method"] == m for m, rs in runs.items() for r in rs)
+    assert runs.get("live") and all(rs for rs in runs.values()) and all(r.config["method"] == m for m, rs in runs.items() for r in rs)
     assert all("command" in r.extras and r.extras["budget_episodes"] > 0 for rs in runs.values() for r in rs)
     assert 0.0 <= success_rate("live") <= 1.0
 

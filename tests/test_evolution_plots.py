@@ -51,9 +51,17 @@ def test_the_crossover_diagram_refuses_cuts_outside_the_paper_ranges():
 
 def test_gene_origin_tells_which_parent_each_gene_came_from():
     p1, p2 = np.arange(26.0), 100 + np.arange(26.0)
+    child = np.concatenate([p1[:5], p2[5:10], [-1.0], p1[11:]])  # genes 5-9 swapped, gene 10 from neither
+    assert gene_origin(child, p1, p2).tolist() == [0] * 5 + [1] * 5 + [-1] + [0] * 15
+
+
+def test_gene_origin_of_a_crossover_child_is_parent_1_then_one_block_of_parent_2():
+    p1, p2 = np.arange(26.0), 100 + np.arange(26.0)
     child, _ = two_cut_crossover(np.random.default_rng(0), p1, p2)
     origin = gene_origin(child, p1, p2)
+    swapped = np.flatnonzero(origin == 1)
     assert set(origin) == {0, 1} and origin[0] == 0
+    assert swapped.tolist() == list(range(swapped[0], swapped[-1] + 1))
 
 
 def test_swap_probability_matches_the_operator_and_never_moves_gene_0():
@@ -69,14 +77,27 @@ def test_swap_probability_of_the_last_gene_is_the_harmonic_sum():
     assert np.isclose(swap_probability(n)[-1], sum(1 / k for k in range(1, n)) / (n - 1))
 
 
-def test_plot_swap_probability_draws_one_bar_per_gene():
-    assert len(plot_swap_probability(n_genes=10).patches) == 10
+def test_plot_swap_probability_draws_one_bar_per_gene_at_its_exact_probability():
+    heights = [bar.get_height() for bar in plot_swap_probability(n_genes=10).patches]
+    np.testing.assert_allclose(heights, swap_probability(10))
+
+
+def test_plot_swap_probability_marks_the_measured_shares():
+    measured = np.linspace(0.0, 0.4, 10)
+    (line,) = plot_swap_probability(measured, n_genes=10).lines
+    assert line.get_xdata().tolist() == list(range(10)) and line.get_ydata().tolist() == measured.tolist()
 
 
 def test_plot_curves_draws_ga_and_random_search():
     curves = {"evaluations": [30, 58, 86], "best": [1.0, 1.5, 2.0], "mean": [0.2, None, 0.9]}
-    ax = plot_curves(curves, random_best=np.linspace(0.5, 1.2, 86), random_mean=([30, 58, 86], [0.3, 0.3, 0.2]))
-    assert len(ax.lines) == 4
+    random_best = np.linspace(0.5, 1.2, 86)
+    ax = plot_curves(curves, random_best=random_best, random_mean=([30, 58, 86], [0.3, 0.3, 0.2]))
+    best, mean, random, random_mean = ([np.asarray(v, dtype=float).tolist() for v in line.get_data()]
+                                       for line in ax.lines)
+    assert best == [[30, 58, 86], [1.0, 1.5, 2.0]]
+    assert mean[0] == [30, 58, 86] and mean[1][0] == 0.2 and np.isnan(mean[1][1]) and mean[1][2] == 0.9
+    assert random == [list(range(1, 87)), random_best.tolist()]  # evaluation 1 is random search's first
+    assert random_mean == [[30, 58, 86], [0.3, 0.3, 0.2]]
 
 
 def test_plot_comparison_draws_a_median_line_per_method():

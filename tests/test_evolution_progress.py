@@ -15,7 +15,7 @@ def test_one_line_per_generation_with_best_mean_speed_and_eta():
     stream = io.StringIO()
     result = evolve(SPHERE, generations=3, seed=1, stream=stream)
     lines = stream.getvalue().splitlines()
-    assert len(lines) == 3
+    assert len(lines) == len(result.history) == 3
     for line, record in zip(lines, result.history):
         assert line.startswith(f"gen {record['generation']} ({record['generation'] + 1}/3)")
         assert f"best {record['best_fitness']:8.4g}" in line and "evals/s" in line and "ETA" in line

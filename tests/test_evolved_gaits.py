@@ -1,7 +1,10 @@
 """Reading evolved gaits: progress thresholds, best genomes by generation, descriptions, both worlds."""
 
+import math
+
 import pytest
 
+from quadlib.analysis import PATTERNS
 from quadlib.evolution import EvolutionResult, WorldSpec
 from quadlib.course.experiments.evolved_gaits import (across_worlds, best_at, describe, first_generation_beating, format_rows,
                                    format_worlds, paper_gait_fitness)
@@ -50,15 +53,38 @@ def test_describe_says_the_trot_walks_backwards(trot_row):
     assert trot_row["walks"] == "backwards" and trot_row["x"] < 0
 
 
-def test_describe_gives_the_three_fitnesses_and_a_name(trot_row):
-    assert {"abs_x_minus_abs_y", "x_minus_abs_y", "euclidean", "name", "straightness"} <= set(trot_row)
+def test_describe_gives_the_three_fitnesses_of_its_final_position(trot_row):
+    x, y = trot_row["x"], trot_row["y"]
+    assert trot_row["abs_x_minus_abs_y"] == pytest.approx(abs(x) - abs(y))
+    assert trot_row["x_minus_abs_y"] == pytest.approx(x - abs(y))
+    assert trot_row["euclidean"] == pytest.approx(math.hypot(x, y))
+
+
+def test_describe_names_the_gait_and_measures_how_straight_it_went(trot_row):
+    assert trot_row["name"] in set(PATTERNS) | {"none"}
     assert 0 < trot_row["straightness"] <= 1
 
 
-def test_format_rows_has_one_line_per_row_and_a_header(trot_row):
-    assert len(format_rows([trot_row, trot_row]).splitlines()) == 4
+def test_format_rows_has_a_header_and_one_line_per_row_with_its_numbers(trot_row):
+    header, rule, *rows = format_rows([trot_row, trot_row]).splitlines()
+    assert header.startswith("gait") and "|x|-|y|" in header and set(rule) == {"-"}
+    assert len(rows) == 2
+    assert rows[0].split()[:4] == [trot_row["gait"], f"{trot_row['x']:.2f}", f"{trot_row['y']:.2f}",
+                                   f"{trot_row['abs_x_minus_abs_y']:.2f}"]
+    assert rows[0].endswith(trot_row["name"] if trot_row["name"] != "none" else f"(nearest {trot_row['nearest']})")
 
 
 def test_across_worlds_runs_each_gait_in_2d_and_3d():
-    rows = across_worlds({"boogie": "boogie"}, steps=400)
-    assert rows[0]["fitness_2d"] == abs(rows[0]["x_2d"]) and len(format_worlds(rows).splitlines()) == 3
+    (row,) = across_worlds({"boogie": "boogie"}, steps=400)
+    assert row["x_2d"] == World2D().final_position(load_gait("boogie"), steps=400)[0]
+    with World3D() as world:
+        x3, y3, _ = world.final_position(load_gait("boogie"), steps=400)
+    assert (row["x_3d"], row["y_3d"]) == (x3, y3)
+    assert row["fitness_2d"] == abs(row["x_2d"]) and row["fitness_3d"] == abs(x3) - abs(y3)
+
+
+def test_format_worlds_has_a_header_and_one_line_per_gait_with_its_numbers():
+    row = {"gait": "boogie", "x_2d": 1.234, "x_3d": -0.5, "y_3d": 0.25, "fitness_2d": 1.234, "fitness_3d": 0.25}
+    header, rule, line = format_worlds([row]).splitlines()
+    assert header.split()[:3] == ["gait", "2D", "x"] and set(rule) == {"-"}
+    assert line.split() == ["boogie", "1.23", "-0.50", "0.25", "1.23", "0.25"]

@@ -47,8 +47,8 @@ def test_paper_knee_sits_at_the_proximal_capsule_centre():
 
 
 def test_paper_links_have_no_inertial_origin_so_masses_sit_at_joint_frames():
-    root = ET.fromstring(PAPER_BODY.to_urdf())
-    assert all(link.find("inertial/origin") is None for link in root.findall("link"))
+    links = ET.fromstring(PAPER_BODY.to_urdf()).findall("link")
+    assert len(links) == 9 and all(link.find("inertial/origin") is None for link in links)
     np.testing.assert_allclose(PAPER_BODY.mass_points("RF")[0], [0, 0, 0])
     np.testing.assert_allclose(PAPER_BODY.mass_points("RF")[1], [0.13, -0.08, -0.105])
 
@@ -84,8 +84,9 @@ def test_urdf_numbers_are_written_as_the_original_wrote_them():
 
 
 def test_contact_block_keeps_the_originals_friction_and_inertia_scaling():
-    root = ET.fromstring(PAPER_BODY.to_urdf())
-    for link in root.findall("link"):
+    links = ET.fromstring(PAPER_BODY.to_urdf()).findall("link")
+    assert len(links) == 9  # the torso and 8 leg segments
+    for link in links:
         assert link.find("contact/lateral_friction").get("value") == "1.0"
         assert link.find("contact/inertia_scaling").get("value") == "3.0"
 

@@ -73,12 +73,23 @@ def test_an_unknown_gait_name_is_refused_clearly():
         interactive.draw_force_frequency(gait="not a gait", steps=30)
 
 
+def extent(patch) -> list:
+    """x_min, x_max, y_min, y_max of a patch's outline (m)."""
+    xy = patch.get_xy()
+    return [xy[:, 0].min(), xy[:, 0].max(), xy[:, 1].min(), xy[:, 1].max()]
+
+
 def test_draw_space_draws_every_moving_shape_and_the_ground():
     space = pymunk.Space()
     space.add(pymunk.Segment(space.static_body, (-1, -0.05), (1, -0.05), 0.05))
     box = pymunk.Body(1.0, 1.0)
     stick = pymunk.Body(1.0, 1.0)
+    box.position, stick.position = (1.0, 2.0), (-1.0, 0.5)
     space.add(box, pymunk.Poly.create_box(box, (0.3, 0.1)), stick, pymunk.Segment(stick, (0, 0), (0, -0.1), 0.02))
     fig = Figure()
     ax = interactive.draw_space(space, fig.add_subplot())
-    assert len(ax.patches) == 2 and ax.lines  # two bodies, and the ground line
+    box_patch, stick_patch = ax.patches  # the two moving shapes, where their bodies are
+    np.testing.assert_allclose(extent(box_patch), [0.85, 1.15, 1.95, 2.05], atol=1e-9)  # 0.3 x 0.1 about (1, 2)
+    np.testing.assert_allclose(extent(stick_patch), [-1.02, -0.98, 0.38, 0.52], atol=1e-9)  # 0.1 long, radius 0.02
+    (ground,) = ax.lines  # the static segment is drawn as the ground line at height 0
+    assert list(ground.get_ydata()) == [0, 0]

@@ -36,10 +36,27 @@ def test_the_environment_variable_asks_for_the_static_mode(monkeypatch):
     assert widgets.widgets_available()
 
 
-def test_the_live_mode_draws_the_defaults_then_redraws_when_a_control_moves(monkeypatch):
+def live_explore(monkeypatch, draw):
+    """``explore`` in the live mode; what it returned and the widgets it displayed (figures aside)."""
+    import ipywidgets
+
     monkeypatch.delenv(widgets.STATIC_ENV, raising=False)
+    shown = []
+    monkeypatch.setattr("IPython.display.display", lambda thing: shown.append(thing))
+    returned = widgets.explore(draw, CONTROLS)
+    return returned, [thing for thing in shown if isinstance(thing, ipywidgets.Widget)]
+
+
+def test_the_live_mode_displays_its_sliders_once_and_returns_nothing_to_display_again(monkeypatch):
+    returned, displayed = live_explore(monkeypatch, recorder()[0])
+    assert returned is None  # a cell ending in explore(...) adds no second copy
+    (box,) = displayed
+    assert [w.description for w in box.children[0].children] == ["amplitude", "leg"]
+
+
+def test_the_live_mode_draws_the_defaults_then_redraws_when_a_control_moves(monkeypatch):
     draw, calls = recorder()
-    box = widgets.explore(draw, CONTROLS)
+    _, (box,) = live_explore(monkeypatch, draw)
     slider, choice = box.children[0].children
     slider.value = 45.0
     choice.value = "LF"

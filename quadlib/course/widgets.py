@@ -1,7 +1,8 @@
 """Sliders over a figure, and the same figure without them where widgets cannot run.
 
 ``explore(draw, controls)`` shows ``draw(**values)`` under one ipywidgets control per entry of
-``controls`` and redraws it when a control moves. Where widgets cannot run -- ipywidgets not
+``controls`` and redraws it when a control moves; it displays them itself and returns None, so a
+notebook cell ending in ``explore(...)`` shows the sliders once. Where widgets cannot run -- ipywidgets not
 installed, or ``QUADLIB_STATIC_WIDGETS`` set (the test run of the notebooks sets it, as nbval and a
 static viewer keep no widget state) -- it shows ``draw(**defaults)`` once, a static figure.
 
@@ -86,9 +87,10 @@ def show(thing) -> None:
 
 
 def explore(draw: Callable[..., Any], controls: dict, *, static: bool | None = None):
-    """Sliders (``controls``: name -> ``Slider``/``Choice``) over ``draw(**values)``, or its static figure.
+    """Display sliders (``controls``: name -> ``Slider``/``Choice``) over ``draw(**values)``, or its static figure.
 
-    Returns the ipywidgets box in the live mode, None in the static one.
+    Returns None in both modes: the box is displayed here, and a returned widget would be displayed
+    a second time by the notebook as the cell's value.
     """
     live = widgets_available() if static is None else not static
     if not live:
@@ -111,4 +113,4 @@ def explore(draw: Callable[..., Any], controls: dict, *, static: bool | None = N
                            out])
     redraw()
     display(box)
-    return box
+    return None

@@ -63,6 +63,25 @@ def test_the_live_mode_draws_the_defaults_then_redraws_when_a_control_moves(monk
     assert calls == [(30.0, "RH"), (45.0, "RH"), (45.0, "LF")]
 
 
+def test_a_bare_figure_is_shown_as_a_png_image_even_before_pyplot_drew_anything(monkeypatch):
+    from matplotlib.figure import Figure
+
+    shown = []
+    monkeypatch.setattr("IPython.display.display", lambda thing: shown.append(thing))
+    figure = Figure()
+    figure.add_subplot().plot([0, 1])
+    widgets.show(figure)
+    (image,) = shown
+    assert type(image).__name__ == "Image" and image.data[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_pyplot_figure_is_closed_once_shown(monkeypatch):
+    monkeypatch.setattr("IPython.display.display", lambda thing: None)
+    figure, _ = plt.subplots()
+    widgets.show(figure)
+    assert not plt.fignum_exists(figure.number)
+
+
 def test_gif_bytes_are_shown_as_an_image(monkeypatch):
     shown = []
     monkeypatch.setattr("IPython.display.display", lambda thing: shown.append(thing))

@@ -14,6 +14,7 @@ without a browser.
 
 from __future__ import annotations
 
+import io
 import os
 from dataclasses import dataclass
 from typing import Any, Callable
@@ -73,17 +74,25 @@ def widgets_available() -> bool:
 
 
 def show(thing) -> None:
-    """Display what a ``draw`` callback returned (figure, GIF/PNG bytes, or any displayable)."""
+    """Display what a ``draw`` callback returned (figure, GIF/PNG bytes, or any displayable).
+
+    A matplotlib figure is shown as PNG bytes, drawn here: IPython shows a bare ``Figure`` as an image
+    only once pyplot has drawn something in the kernel (that registers the inline backend's
+    formatter), so without it the slider cell of a fresh kernel would show ``<Figure ...>`` text.
+    """
     from IPython.display import Image, display
 
+    if type(thing).__name__ == "Figure" and type(thing).__module__.startswith("matplotlib"):
+        import matplotlib.pyplot as plt
+
+        buffer = io.BytesIO()
+        thing.savefig(buffer, format="png", bbox_inches="tight")
+        plt.close(thing)
+        thing = buffer.getvalue()
     if isinstance(thing, (bytes, bytearray)):
         display(Image(data=bytes(thing)))
         return
     display(thing)
-    if type(thing).__name__ == "Figure" and type(thing).__module__.startswith("matplotlib"):
-        import matplotlib.pyplot as plt
-
-        plt.close(thing)
 
 
 def explore(draw: Callable[..., Any], controls: dict, *, static: bool | None = None):

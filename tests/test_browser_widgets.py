@@ -257,7 +257,9 @@ def test_the_first_slider_shows_one_view_and_redraws_when_a_key_moves_it(request
         pytest.skip(message)
     browser = request.getfixturevalue("browser")  # first: without a browser, no server is started
     base, token = request.getfixturevalue("lab")
+    started = time.monotonic()
     page = open_notebook(browser, base, token, path)
+    opened = time.monotonic()
     try:
         error = page.evaluate(RUN_CELLS_JS, cells_needed(nb, target))
         assert error is None, f"{path.name}: running the cells its first slider needs failed: {error}"
@@ -270,15 +272,21 @@ def test_the_first_slider_shows_one_view_and_redraws_when_a_key_moves_it(request
         assert views.count() == 1, f"{path.name} cell {target}: {views.count()} sets of sliders, one expected"
         assert cell.locator(FIGURE).count() == 1, f"{path.name} cell {target}: {cell.locator(FIGURE).count()} figures"
 
+        shown = time.monotonic()
+
         before = cell.locator(FIGURE).get_attribute("src")
-        handle = sliders.first.locator(".noUi-handle")
-        at_max = handle.get_attribute("aria-valuenow") == handle.get_attribute("aria-valuemax")
+        handle, readout = sliders.first.locator(".noUi-handle"), sliders.first.locator(".widget-readout")
+        value = readout.inner_text()  # what the student reads (aria-valuenow is rounded)
         handle.focus()
         pressed = time.monotonic()
+        at_max = handle.get_attribute("aria-valuenow") == handle.get_attribute("aria-valuemax")
         handle.press("ArrowLeft" if at_max else "ArrowRight")
         page.wait_for_function("([cell, before]) => { const img = cell.querySelector('.widget-output img');"
                                " return img && img.src !== before; }",
                                arg=[cell.element_handle(), before], timeout=REDRAW_S * 1000)
-        print(f"{path.name}: redrawn {time.monotonic() - pressed:.2f} s after the key press")
+        redrawn = time.monotonic()
+        assert readout.inner_text() != value, f"{path.name}: the key press did not move the slider"
+        print(f"{path.name}: opened in {opened - started:.1f} s, cells {cells_needed(nb, target)} and the view "
+              f"in {shown - opened:.1f} s, redrawn {redrawn - pressed:.2f} s after the key press")
     finally:
         shut_down(page)

@@ -281,9 +281,15 @@ def test_the_first_slider_shows_one_view_and_redraws_when_a_key_moves_it(request
         pressed = time.monotonic()
         at_max = handle.get_attribute("aria-valuenow") == handle.get_attribute("aria-valuemax")
         handle.press("ArrowLeft" if at_max else "ArrowRight")
-        page.wait_for_function("([cell, before]) => { const img = cell.querySelector('.widget-output img');"
-                               " return img && img.src !== before; }",
-                               arg=[cell.element_handle(), before], timeout=REDRAW_S * 1000)
+        from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+        try:
+            page.wait_for_function("([cell, before]) => { const img = cell.querySelector('.widget-output img');"
+                                   " return img && img.src !== before; }",
+                                   arg=[cell.element_handle(), before], timeout=REDRAW_S * 1000)
+        except PlaywrightTimeout:
+            pytest.fail(f"{path.name} cell {target}: the figure did not change within {REDRAW_S} s of a key press "
+                        f"on the slider (it reads {readout.inner_text()}, was {value})")
         redrawn = time.monotonic()
         assert readout.inner_text() != value, f"{path.name}: the key press did not move the slider"
         print(f"{path.name}: opened in {opened - started:.1f} s, cells {cells_needed(nb, target)} and the view "

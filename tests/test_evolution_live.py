@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from quadlib.bounds import GeneBounds
-from quadlib.errors import ConfigError
+from quadlib.errors import ConfigError, PhysicsError
 from quadlib.evolution import Limits, SerialEvaluator, WorldSpec, evolve
 from quadlib.evolution.methods import EVOLVE_METHODS, TROT_FITNESS, method_settings
 from quadlib.evolution.screening import ScreenedEvaluator
@@ -41,7 +41,7 @@ def test_a_screened_rollout_that_stops_holds_the_first_steps_of_the_full_one(wor
 
 
 def test_a_check_step_outside_the_episode_is_refused(world):
-    with pytest.raises(Exception, match="check_step"):
+    with pytest.raises(PhysicsError, match="check_step"):
         world.final_position_screened(genomes(1)[0], 500, 100, keep=lambda p: True)
 
 
@@ -174,7 +174,7 @@ def test_a_saved_live_runs_best_fitness_is_what_quadlib_simulate_gives(capsys):
 def test_saved_runs_are_grouped_by_method_and_carry_their_command_and_budget():
     from quadlib.course.experiments.live import saved_runs, success_rate
     runs = saved_runs()
-    assert "live" in runs and all(r.config["method"] == m for m, rs in runs.items() for r in rs)
+    assert runs.get("live") and all(rs for rs in runs.values()) and all(r.config["method"] == m for m, rs in runs.items() for r in rs)
     assert all("command" in r.extras and r.extras["budget_episodes"] > 0 for rs in runs.values() for r in rs)
     assert 0.0 <= success_rate("live") <= 1.0
 

@@ -1,7 +1,8 @@
 """Sliders over a figure, and the same figure without them where widgets cannot run.
 
 ``explore(draw, controls)`` shows ``draw(**values)`` under one ipywidgets control per entry of
-``controls`` and redraws it when a control moves. Where widgets cannot run -- ipywidgets not
+``controls`` and redraws it when a control moves; it displays them itself and returns None, so a
+notebook cell ending in ``explore(...)`` shows the sliders once. Where widgets cannot run -- ipywidgets not
 installed, or ``QUADLIB_STATIC_WIDGETS`` set (the test run of the notebooks sets it, as nbval and a
 static viewer keep no widget state) -- it shows ``draw(**defaults)`` once, a static figure.
 
@@ -13,6 +14,7 @@ without a browser.
 
 from __future__ import annotations
 
+import io
 import os
 from dataclasses import dataclass
 from typing import Any, Callable
@@ -72,23 +74,32 @@ def widgets_available() -> bool:
 
 
 def show(thing) -> None:
-    """Display what a ``draw`` callback returned (figure, GIF/PNG bytes, or any displayable)."""
+    """Display what a ``draw`` callback returned (figure, GIF/PNG bytes, or any displayable).
+
+    A matplotlib figure is shown as PNG bytes, drawn here: IPython shows a bare ``Figure`` as an image
+    only once pyplot has drawn something in the kernel (that registers the inline backend's
+    formatter), so without it the slider cell of a fresh kernel would show ``<Figure ...>`` text.
+    """
     from IPython.display import Image, display
 
+    if type(thing).__name__ == "Figure" and type(thing).__module__.startswith("matplotlib"):
+        import matplotlib.pyplot as plt
+
+        buffer = io.BytesIO()
+        thing.savefig(buffer, format="png", bbox_inches="tight")
+        plt.close(thing)
+        thing = buffer.getvalue()
     if isinstance(thing, (bytes, bytearray)):
         display(Image(data=bytes(thing)))
         return
     display(thing)
-    if type(thing).__name__ == "Figure" and type(thing).__module__.startswith("matplotlib"):
-        import matplotlib.pyplot as plt
-
-        plt.close(thing)
 
 
 def explore(draw: Callable[..., Any], controls: dict, *, static: bool | None = None):
-    """Sliders (``controls``: name -> ``Slider``/``Choice``) over ``draw(**values)``, or its static figure.
+    """Display sliders (``controls``: name -> ``Slider``/``Choice``) over ``draw(**values)``, or its static figure.
 
-    Returns the ipywidgets box in the live mode, None in the static one.
+    Returns None in both modes: the box is displayed here, and a returned widget would be displayed
+    a second time by the notebook as the cell's value.
     """
     live = widgets_available() if static is None else not static
     if not live:
@@ -111,4 +122,4 @@ def explore(draw: Callable[..., Any], controls: dict, *, static: bool | None = N
                            out])
     redraw()
     display(box)
-    return box
+    return None

@@ -11,7 +11,7 @@ import pytest
 from nbformat.v4 import new_code_cell as code, new_markdown_cell as md, new_notebook, new_raw_cell as raw
 
 from quadlib.course.build import (CONFIG_MARK, find_masters, instructions, masters_folder, read_master)
-from quadlib.course.grade import labels, question_scores
+from quadlib.course.grade import question_scores, student_names
 from quadlib.errors import ConfigError
 
 CONFIG = f"{CONFIG_MARK}\ninit_cell: true\ncheck_all_cell: false\nexport_cell: false\nrun_tests: false\n" \

@@ -8,6 +8,14 @@ runs ``otter assign`` on each and writes::
     out/autograder/NN-name.zip     its autograder, for ``otter run -a`` (otter's timestamped name, renamed)
     out/solutions/NN-name.ipynb    the master with its tests taken out: the instructor's copy (full marks)
     out/README.md                  how to hand the editions out and grade them
+    out/docs/, out/student/figures/ ... what the masters link to, so that every link of an edition works
+
+The editions stand alone: each relative link or image of a master (``../docs/paper.md#fitness``,
+``figures/nb03-roulette.svg``) is resolved from the masters' folder, and the folder it lies in (``docs/``,
+``figures/``) is copied to the same place relative to ``out/student/`` and ``out/solutions/``; a link to
+nothing is refused, naming the notebook. The first cell of each edition, otter's ``grader`` set-up, asks
+the student to keep the file name and gets the grader through ``quadlib.course.selfcheck.otter_grader``, so
+that a renamed copy says so in one sentence and its checks still work.
 
 Otter's own tests of the solutions are skipped (``--no-run-tests``): CI runs every master under nbval.
 Two mistakes otter itself lets through are refused first, naming the notebook: a master whose first
@@ -16,6 +24,7 @@ cell is not the ASSIGNMENT CONFIG raw cell, and an auto-graded question without 
 
 from __future__ import annotations
 
+import os
 import re
 import shutil
 import tempfile
@@ -31,6 +40,10 @@ from quadlib.io import check_writable_folder
 CONFIG_MARK = "# ASSIGNMENT CONFIG"
 PREDICTION_MARK = "**Predict, then run.**"
 MASTER_NAME = re.compile(r"^(\d{2})-[a-z0-9-]+\.ipynb$")
+# [text](target), ![alt](target "title"), <img src="target">, <a href="target">
+_LINK = re.compile(r"\]\(\s*<?([^)\s>]+)>?(?:\s+[\"'][^)]*[\"'])?\s*\)|(?:src|href)\s*=\s*[\"']([^\"']+)[\"']")
+_ABSOLUTE = re.compile(r"^([a-z][a-z0-9+.-]*:|#|/)", re.IGNORECASE)
+INIT_CELL = re.compile(r"^\s*grader\s*=\s*otter\.Notebook\(", re.MULTILINE)
 EDITIONS = ("student", "autograder", "solutions")
 _MARKER = re.compile(r"^\s*#\s*(BEGIN|END)\s+(QUESTION|SOLUTION|TESTS|PROMPT)\b", re.IGNORECASE)
 
@@ -180,6 +193,85 @@ def assign_one(master: Master, out: Path, assign) -> None:
         shutil.move(zips[-1], out / "autograder" / f"{stem}.zip")
         shutil.move(made / "autograder" / master.path.name, out / "solutions" / master.path.name)
     clear_outputs(out / "student" / master.path.name)
+    for edition in ("student", "solutions"):
+        set_init_cell(out / edition / master.path.name)
+
+
+def init_source(name: str) -> str:
+    """The first cell of an edition saved as ``name``: otter's grader, through ``otter_grader``."""
+    return (f"# Initialize Otter. Keep this notebook's file name, {name}: the checks and the grader find it by it.\n"
+            "from quadlib.course.selfcheck import otter_grader\n"
+            f'grader = otter_grader("{name}")')
+
+
+def set_init_cell(path: Path) -> None:
+    """Replace otter's ``grader = otter.Notebook(...)`` first code cell of an edition by ``init_source``."""
+    nb = nbformat.read(path, as_version=4)
+    cell = next((c for c in nb.cells if c.cell_type == "code"), None)
+    if cell is None or not INIT_CELL.search(cell.source):
+        raise ConfigError(f"{path.name}: otter assign wrote no 'grader = otter.Notebook(...)' first cell "
+                          "(is 'init_cell: true' in the ASSIGNMENT CONFIG?)")
+    cell.source = init_source(path.name)
+    nbformat.write(nb, path)
+
+
+def relative_links(path) -> list[str]:
+    """Every relative link and image target of a notebook's markdown cells, as written (anchors kept)."""
+    found = []
+    for cell in nbformat.read(path, as_version=4).cells:
+        if cell.cell_type == "markdown":
+            found += [a or b for a, b in _LINK.findall(cell.source) if not _ABSOLUTE.match(a or b)]
+    return found
+
+
+def link_target(link: str) -> str:
+    """The file part of a link: ``../docs/paper.md#fitness`` -> ``../docs/paper.md``."""
+    return re.split(r"[#?]", link, maxsplit=1)[0]
+
+
+def broken_links(path) -> list[str]:
+    """The relative links of a notebook that lead to no file or folder, from the notebook's folder."""
+    folder = Path(path).parent
+    return [link for link in relative_links(path) if link_target(link) and not (folder / link_target(link)).exists()]
+
+
+def linked_folders(masters: list[Master]) -> list[tuple[Path, Path]]:
+    """(what to copy, where it goes relative to ``out/student/``) for the masters' relative links: the
+    top folder (or file) each link leads into, from the masters' folder. Refuses a link to nothing, or to
+    a place above the masters' parent folder."""
+    copies = {}
+    for master in masters:
+        folder = master.path.parent.resolve()
+        for link in relative_links(master.path):
+            target = link_target(link)
+            if not target or target.endswith(".ipynb"):
+                continue  # an anchor in the notebook itself, or another notebook of the course
+            where = (folder / target).resolve()
+            if not where.exists():
+                raise ConfigError(f"{master.path.name}: the link {link} leads to nothing ({where})")
+            if where.is_relative_to(folder):
+                top = folder / where.relative_to(folder).parts[0]
+            elif where.is_relative_to(folder.parent):
+                top = folder.parent / where.relative_to(folder.parent).parts[0]
+            else:
+                raise ConfigError(f"{master.path.name}: the link {link} leads out of the course ({where})")
+            copies[top] = Path(os.path.relpath(top, folder))
+    return sorted(copies.items())
+
+
+def copy_linked(masters: list[Master], out: Path) -> None:
+    """Copy what the masters link to (``linked_folders``) to the same place relative to student/ and solutions/."""
+    out = out.resolve()
+    reserved = {out / "README.md", *(out / edition for edition in EDITIONS)}
+    for source, relative in linked_folders(masters):
+        for edition in ("student", "solutions"):
+            target = (out / edition / relative).resolve()
+            if target in reserved or not target.is_relative_to(out):
+                raise ConfigError(f"a master links into {source}, which a build cannot copy to {target}")
+            if source.is_dir():
+                shutil.copytree(source, target, dirs_exist_ok=True)
+            else:
+                shutil.copy2(source, target)
 
 
 def build_course(out, masters=None, numbers=None, progress=None) -> list[Master]:
@@ -187,6 +279,7 @@ def build_course(out, masters=None, numbers=None, progress=None) -> list[Master]
     into ``out`` (see the module docstring). Every master is read and checked before otter runs."""
     out = check_writable_folder(out, "course build folder")
     read = [read_master(path) for path in find_masters(masters, numbers)]
+    linked_folders(read)  # a broken link is refused before otter runs
     assign = _otter_assign()
     for edition in EDITIONS:
         (out / edition).mkdir(exist_ok=True)
@@ -194,6 +287,7 @@ def build_course(out, masters=None, numbers=None, progress=None) -> list[Master]
         assign_one(master, out, assign)
         if progress is not None:
             print(master.summary(), file=progress, flush=True)
+    copy_linked(read, out)
     (out / "README.md").write_text(instructions(read))
     return read
 

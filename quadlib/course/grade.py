@@ -383,7 +383,7 @@ def summary(out: Path, top: int = 5) -> str:
     for r in records:
         for name, (_, most) in r.scores.items():
             maxima.setdefault(name, most)
-    width = max(len(name) for name in [*maxima, "total"])
+    width = max(len(name) for name in [*maxima, "question"])
     lines.append(f"{'question':<{width}}  mean / max")
     for name, most in maxima.items():
         mean = sum(r.scores[name][0] for r in records if name in r.scores) / len(records)

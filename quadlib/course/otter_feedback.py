@@ -6,6 +6,7 @@ doctest and ``require``, and only then the check's message. ``install()`` puts i
 runs the same doctest and reports, for a failed example:
 
 - a check's ``CheckFailed`` (raised by ``quadlib.course.selfcheck.require``): the check's report alone;
+- a plain ``assert`` of a test: its message (else the line that failed);
 - another exception: one line, the example and the exception (``NameError`` gets a hint);
 - printed output where none was expected: doctest's own "Expected nothing / Got".
 
@@ -44,6 +45,8 @@ def teaching_message(source: str, exc: BaseException) -> str:
     report = getattr(exc, "report", None)
     if report:
         return report.rstrip()
+    if isinstance(exc, AssertionError):
+        return str(exc).strip() or f"{source} failed"
     text = f"{source} raised {type(exc).__name__}: {exc}"
     if isinstance(exc, NameError):
         text += (" (run the cells above it first, from the top: Run > Run All Above Selected Cell; "

@@ -124,7 +124,10 @@ def _name(fn) -> str:
 
 
 def _function_node(fn):
-    """The ``def`` of ``fn`` in its source (a notebook cell's too), or None where there is no source."""
+    """The ``def`` of ``fn`` in its source (a notebook cell's too), or None where there is no source (and for
+    a lambda, whose source is the line around it)."""
+    if getattr(fn, "__name__", "<lambda>") == "<lambda>":
+        return None
     try:
         tree = ast.parse(textwrap.dedent(inspect.getsource(fn)))
     except (OSError, TypeError, SyntaxError, IndentationError):
@@ -140,7 +143,7 @@ def is_skeleton(fn) -> bool:
         return all(isinstance(s, ast.Pass) or (isinstance(s, ast.Expr) and isinstance(s.value, ast.Constant)
                                                and s.value.value is Ellipsis) for s in body)
     code = getattr(fn, "__code__", None)
-    if not isinstance(code, types.CodeType):
+    if not isinstance(code, types.CodeType) or code.co_name == "<lambda>":
         return False
     busy = [i for i in dis.get_instructions(code) if i.opname not in ("RESUME", "NOP", "CACHE")]
     return all(i.opname in ("LOAD_CONST", "RETURN_VALUE", "RETURN_CONST") and

@@ -1,6 +1,6 @@
-"""``quadlib course build`` and ``quadlib course grade`` on a small synthetic master (two exercises, three
-predictions, five questionnaire questions), so they are specified apart from the course's own notebooks
-(those are tests/test_course_editions.py)."""
+"""``quadlib course build`` on a small synthetic master (two exercises, three predictions, five questionnaire
+questions, a link to the docs and a figure), so it is specified apart from the course's own notebooks (those
+are tests/test_course_editions.py). Grading with what it builds: tests/test_course_grade*.py."""
 
 import json
 import subprocess
@@ -10,8 +10,8 @@ import nbformat
 import pytest
 from nbformat.v4 import new_code_cell as code, new_markdown_cell as md, new_notebook, new_raw_cell as raw
 
-from quadlib.course.build import (CONFIG_MARK, find_masters, instructions, masters_folder, read_master)
-from quadlib.course.grade import question_scores, student_names
+from quadlib.course.build import (CONFIG_MARK, broken_links, find_masters, instructions, linked_folders,
+                                  masters_folder, read_master, relative_links)
 from quadlib.errors import ConfigError
 
 CONFIG = f"{CONFIG_MARK}\ninit_cell: true\ncheck_all_cell: false\nexport_cell: false\nrun_tests: false\n" \
@@ -32,10 +32,20 @@ def quiz(i):
             raw("# BEGIN SOLUTION"), md(f"The secret answer number {i}."), raw("# END SOLUTION"), raw("# END QUESTION")]
 
 
-def synthetic_master(folder, name=NAME, with_config=True, with_tests=True):
-    """Write a master following the course's conventions; return its path."""
+DOCS_LINK, FIGURE = "../docs/paper.md#fitness", "figures/nb01-double.svg"
+
+
+def synthetic_master(folder, name=NAME, with_config=True, with_tests=True, links=False):
+    """Write a master following the course's conventions; return its path. ``links``: it links a page of
+    ``folder/../docs`` and shows an image of ``folder/figures``, both written."""
     cells = [raw(CONFIG)] if with_config else []
     cells += [md("# Synthetic\nYou will be able to double."), code("import math")]
+    if links:
+        cells += [md(f"See [the paper]({DOCS_LINK}).\n\n![doubling, drawn]({FIGURE})")]
+        (folder.parent / "docs").mkdir(parents=True, exist_ok=True)
+        (folder.parent / "docs" / "paper.md").write_text("# The paper\n\n## Fitness\n")
+        (folder / "figures").mkdir(parents=True, exist_ok=True)
+        (folder / FIGURE).write_text('<svg xmlns="http://www.w3.org/2000/svg"/>')
     cells += exercise("double", 2, "    twice = x + x\n    return twice", 'assert double(3) == 6, "double(3) is 6"',
                       "doubling = double if double(1) == 2 else (lambda x: 2 * x)")
     for i in range(3):
@@ -110,26 +120,29 @@ def test_the_instructions_give_the_otter_run_command_of_each_autograder(tmp_path
     assert "mkdir -p RESULTS" in text
 
 
-# -- grading's bookkeeping (no otter) ---------------------------------------------------------------
-def test_results_are_labelled_by_file_name_when_the_names_differ(tmp_path):
-    assert labels([tmp_path / "a" / "x.ipynb", tmp_path / "a" / "y.ipynb"]) == ["x", "y"]
+# -- links (no otter) -------------------------------------------------------------------------------
+def test_a_master_s_relative_links_and_images_are_found(tmp_path):
+    assert relative_links(synthetic_master(tmp_path / "notebooks", links=True)) == [DOCS_LINK, FIGURE]
 
 
-def test_results_are_labelled_by_folder_when_every_student_submits_the_same_name(tmp_path):
-    assert labels([tmp_path / "alice" / f"{NAME}.ipynb", tmp_path / "bob" / f"{NAME}.ipynb"]) == ["alice", "bob"]
+def test_each_link_is_carried_by_the_top_folder_it_leads_into(tmp_path):
+    master = read_master(synthetic_master(tmp_path / "notebooks", links=True))
+    assert [(str(source.relative_to(tmp_path)), str(where)) for source, where in linked_folders([master])] == [
+        ("docs", "../docs"), ("notebooks/figures", "figures")]
 
 
-def test_question_scores_leave_out_otter_s_public_tests_row(tmp_path):
-    path = tmp_path / "results.json"
-    path.write_text(json.dumps({"tests": [{"name": "Public Tests"}, {"name": "double", "score": 0, "max_score": 2.0}]}))
-    assert question_scores(path) == {"double": (0.0, 2.0)}
+def test_a_link_to_nothing_is_refused_naming_the_notebook_and_the_link(tmp_path):
+    path = synthetic_master(tmp_path / "notebooks", links=True)
+    (tmp_path / "docs" / "paper.md").unlink()
+    with pytest.raises(ConfigError, match=f"{NAME}.ipynb: the link {DOCS_LINK} leads to nothing"):
+        linked_folders([read_master(path)])
 
 
 # -- the commands, end to end with otter -----------------------------------------------------------
 @pytest.fixture(scope="module")
 def built(tmp_path_factory):
-    masters = tmp_path_factory.mktemp("masters")
-    synthetic_master(masters)
+    masters = tmp_path_factory.mktemp("course") / "notebooks"
+    synthetic_master(masters, links=True)
     out = tmp_path_factory.mktemp("editions")
     result = quadlib_cli("course", "build", "--out", out, "--masters", masters)
     assert result.returncode == 0, result.stderr
@@ -143,8 +156,21 @@ def test_build_writes_the_student_edition_the_autograder_and_the_readme(built):
     assert "otter run -a" in (built / "README.md").read_text()
 
 
-def test_build_leaves_only_the_three_editions_and_the_readme(built):
-    assert sorted(p.name for p in built.iterdir()) == ["README.md", "autograder", "solutions", "student"]
+def test_build_leaves_the_three_editions_the_readme_and_what_they_link(built):
+    assert sorted(p.name for p in built.iterdir()) == ["README.md", "autograder", "docs", "solutions", "student"]
+
+
+@pytest.mark.parametrize("folder", ["student", "solutions"])
+def test_every_relative_link_of_an_edition_resolves_beside_it(built, folder):
+    path = built / folder / f"{NAME}.ipynb"
+    assert relative_links(path) == [DOCS_LINK, FIGURE] and broken_links(path) == []
+
+
+@pytest.mark.parametrize("folder", ["student", "solutions"])
+def test_the_first_cell_asks_to_keep_the_file_name_and_gets_the_grader_through_quadlib(built, folder):
+    first = nbformat.read(built / folder / f"{NAME}.ipynb", as_version=4).cells[0].source
+    assert f"Keep this notebook's file name, {NAME}.ipynb" in first
+    assert f'grader = otter_grader("{NAME}.ipynb")' in first
 
 
 def test_the_student_edition_keeps_the_docstring_and_drops_the_solution(built):
@@ -169,30 +195,3 @@ def test_build_into_a_file_is_refused_with_exit_2(tmp_path):
     (tmp_path / "taken").write_text("")
     result = quadlib_cli("course", "build", "--out", tmp_path / "taken", "--masters", tmp_path / "masters")
     assert result.returncode == 2 and "is a file, not a folder" in result.stderr
-
-
-def test_grade_scores_the_solutions_full_and_the_untouched_student_edition_zero(built, tmp_path):
-    result = quadlib_cli("course", "grade", "--strict", "--autograder", built / "autograder" / f"{NAME}.zip",
-                         "--out", tmp_path / "results", built / "solutions" / f"{NAME}.ipynb",
-                         built / "student" / f"{NAME}.ipynb")
-    assert result.returncode == 0, result.stderr
-    assert question_scores(tmp_path / "results" / "solutions" / "results.json") == {"double": (2, 2), "square": (3, 3)}
-    assert question_scores(tmp_path / "results" / "student" / "results.json") == {"double": (0, 2), "square": (0, 3)}
-
-
-def test_grade_strict_reports_the_cell_that_raised_with_exit_1(built, tmp_path):
-    nb = nbformat.read(built / "student" / f"{NAME}.ipynb", as_version=4)
-    nb.cells.append(code("double(2) + 1"))
-    submission = tmp_path / "alice" / f"{NAME}.ipynb"
-    submission.parent.mkdir()
-    nbformat.write(nb, submission)
-    result = quadlib_cli("course", "grade", "--strict", "--autograder", built / "autograder" / f"{NAME}.zip",
-                         "--out", tmp_path / "results", submission)
-    assert result.returncode == 1
-    assert "the run stopped: TypeError: unsupported operand" in result.stderr.splitlines()[-1]
-
-
-def test_grade_of_a_missing_submission_exits_2_naming_it(built, tmp_path):
-    result = quadlib_cli("course", "grade", "--autograder", built / "autograder" / f"{NAME}.zip",
-                         "--out", tmp_path / "results", tmp_path / "nobody.ipynb")
-    assert result.returncode == 2 and "no such submission" in result.stderr and "nobody.ipynb" in result.stderr

@@ -3,8 +3,9 @@
 Each master (notebooks/NN-name.ipynb) starts with the ASSIGNMENT CONFIG raw cell, asks at least 2
 auto-graded exercises (the course at least 25), 3 predictions and a questionnaire of 5 questions graded
 by hand. Its student edition, built once per session by ``quadlib course build``, keeps no solution
-line and no questionnaire answer, and never names a library function that solves one of its exercises
-(``quadlib.course.selfcheck.nbNN.SOLVED_BY``). Graded with its autograder (``otter run``, strict: a
+line and no questionnaire answer, never names a library function that solves one of its exercises
+(``quadlib.course.selfcheck.nbNN.SOLVED_BY``), and every relative link and image of both editions leads to a
+file of the build (docs/, figures/ copied beside them). Graded with its autograder (``otter run``, strict: a
 cell that raises fails), the master's solutions score full marks on every exercise and the untouched
 student edition runs to the end and scores 0 on every exercise. Grading runs every notebook again:
 two at a time, and each run's time is printed.
@@ -24,7 +25,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from quadlib.course.build import PREDICTION_MARK, marker, read_master
+from quadlib.course.build import PREDICTION_MARK, broken_links, marker, read_master, relative_links
 from quadlib.course.grade import question_scores
 from quadlib.errors import ConfigError
 
@@ -192,6 +193,14 @@ def test_the_student_edition_has_no_solution_markers_or_outputs(editions, path):
     assert not [c for c in nb if c.cell_type == "code" and c.outputs]
 
 
+@each_master
+@pytest.mark.parametrize("folder", ["student", "solutions"])
+def test_every_relative_link_and_image_of_an_edition_resolves_beside_it(editions, path, folder):
+    made = edition(editions, path, folder)
+    assert len(relative_links(made)) == len(relative_links(path)), f"{made.name}: the edition lost links"
+    assert not broken_links(made), f"{folder}/{made.name}: links to nothing {broken_links(made)}"
+
+
 def mentions(cell, name: str) -> bool:
     """A code cell that has ``name`` as a word, or a markdown cell that has it in a code span (`...`): prose
     may say "targets" as an English word, not `targets` as a function's name."""
@@ -230,7 +239,7 @@ def grades(editions, request, tmp_path_factory, report):
         seconds, error = quadlib_course("grade", "--strict", "--autograder", edition(editions, path, "autograder")
                                         .with_suffix(".zip"), "--out", results, edition(editions, path, folder))
         report(f"graded {path.stem} ({folder}) in {seconds:.0f} s" + (f": {error}" if error else ""))
-        return error or question_scores(results / path.stem / "results.json")
+        return error or question_scores(results / folder / "results.json")  # the student: the folder's name
     started = time.perf_counter()
     runs = two_at_a_time(grade, jobs)
     report(f"graded {len(jobs)} editions in {time.perf_counter() - started:.0f} s")

@@ -313,34 +313,37 @@ Built by `quadlib course build` (Otter Assign, otter-grader 7) from the course's
 
 ## Hand out
 
-Give students the files in `student/`. They need the course's environment (quadlib and otter-grader
-installed, a `python3` Jupyter kernel). A student edition runs top to bottom as it is: where an
-exercise is unfinished, the cells after it use the reference implementation and say so.
-`grader.check("name")` cells run the public tests of an exercise inside the notebook.
+Give students the files in `student/`, with `docs/` beside the folder (the notebooks link to it). They
+need the course's environment (quadlib and otter-grader installed, a `python3` Jupyter kernel). A student
+edition runs top to bottom as it is: where an exercise is unfinished, the cells after it use the reference
+implementation and say so. `grader.check("name")` cells run the public tests of an exercise inside the
+notebook.
 
 ## Collect
 
-Ask for the notebook back under its own name (`{example}.ipynb`: otter's first cell opens the
-notebook by that name), one folder per student, e.g. `submissions/alice/{example}.ipynb`.
+Ask for the notebook back under its own name (`{example}.ipynb`), in a folder named after the student,
+e.g. `submissions/alice/{example}.ipynb` (or name each file's student in a CSV `file,student`: `--roster`).
 
 ## Grade
 
-One submission, with otter itself (the results folder must exist):
+```bash
+quadlib course grade --autograder autograder/{example}.zip --out RESULTS --jobs 2 submissions/*/{example}.ipynb
+```
+
+It prints one line per submission, starting with the student's name (total, per question, the cells that
+raised), then each question's mean and the checks that failed most; it writes `RESULTS/<student>/results.json`
+(otter's: every auto-graded question's `score` and `max_score`, hidden tests included, and the messages of
+the failed checks), `RESULTS/<student>/grade.json` and `RESULTS/gradebook.csv` (one row per student). A
+submission that runs past `--timeout` (600 s) or whose kernel dies scores zero, with its reason; an earlier
+result of a student moves to `RESULTS/<student>/earlier-N/`. Each submission's code runs with your rights:
+for a class whose code you do not trust, grade in containers with `otter grade` (see the course's README).
+One submission with otter itself (the results folder must exist):
 
 ```bash
 mkdir -p RESULTS
 otter run -a autograder/{example}.zip -o RESULTS SUBMISSION.ipynb
 ```
 
-`RESULTS/results.json` lists every auto-graded question with its `score` and `max_score` (hidden tests
-included) and the output of each failed test. Several submissions at once, each in its own results
-folder named after the student's folder:
-
-```bash
-quadlib course grade --autograder autograder/{example}.zip --out RESULTS submissions/*/{example}.ipynb
-```
-
-It prints one line per submission (total and per question) and writes `RESULTS/<student>/results.json`.
-Grading runs each notebook from the top (a minute or two each). The questionnaire questions
-(`manual: true`) are not in `results.json`: read the answers in the submitted notebook.
+The questionnaire questions (`manual: true`) are not in `results.json`: read the answers in the submitted
+notebook.
 """

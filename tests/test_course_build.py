@@ -2,7 +2,6 @@
 questions, a link to the docs and a figure), so it is specified apart from the course's own notebooks (those
 are tests/test_course_editions.py). Grading with what it builds: tests/test_course_grade*.py."""
 
-import json
 import subprocess
 import sys
 

@@ -187,3 +187,12 @@ def test_strict_gives_a_submission_whose_cell_raised_a_zero_and_exit_1(built, tm
 def test_grade_of_a_missing_submission_exits_2_naming_it(built, tmp_path):
     result = grade_cli(built, tmp_path / "results", tmp_path / "nobody" / NOTEBOOK)
     assert result.returncode == 2 and "no such submission" in result.stderr and "nobody" in result.stderr
+
+
+@pytest.mark.parametrize("options, message", [(("--jobs", "0"), "--jobs 0: at least 1"),
+                                              (("--timeout", "0"), "--timeout 0: a number of seconds > 0"),
+                                              (("--roster", "nowhere.csv"), "--roster nowhere.csv: no such file")])
+def test_bad_grading_options_exit_2_with_one_line(built, tmp_path, options, message):
+    submission = submit(tmp_path / "subs", "alice", built / "student" / NOTEBOOK)
+    result = grade_cli(built, tmp_path / "results", submission, options=options)
+    assert result.returncode == 2 and result.stderr.count("\n") == 1 and message in result.stderr

@@ -103,7 +103,7 @@ class Graded:
         text = f"{self.student}: {score:g} / {most:g}"
         if self.why_zero():
             text += f": {self.why_zero()}"
-        if self.counted or self.status == "graded":
+        if self.status == "graded":
             text += " (" + ", ".join(f"{name} {s:g}/{m:g}" for name, (s, m) in self.scores.items()) + ")"
         if self.raised:
             text += f"; {self.cells_raised()}"

@@ -177,10 +177,10 @@ def test_a_submission_graded_alone_is_printed_under_its_student_s_name(separatel
 
 # -- strict, and bad input --------------------------------------------------------------------------
 def test_strict_gives_a_submission_whose_cell_raised_a_zero_and_exit_1(built, tmp_path):
-    submission = submit(tmp_path / "subs", "alice", built / "solutions" / NOTEBOOK, extra="double(2) + None")
+    submission = submit(tmp_path / "subs", "alice", built / "solutions" / NOTEBOOK, extra="1 / 0")
     result = grade_cli(built, tmp_path / "results", submission, options=("--strict",))
     assert result.returncode == 1
-    assert "alice (cell 4 raised TypeError: unsupported operand" in result.stderr.splitlines()[-1]
+    assert "alice (cell 4 raised ZeroDivisionError: division by zero (--strict))" in result.stderr.splitlines()[-1]
     assert totals(tmp_path / "results", "alice") == (0, 5)
 
 

@@ -8,8 +8,10 @@ that while the looping submission has to be stopped by it."""
 import csv
 import json
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import nbformat
@@ -134,15 +136,7 @@ def test_each_printed_line_starts_with_the_student_s_name_and_a_summary_follows(
 
 
 def test_the_looping_submission_leaves_no_process_behind(klass):
-    left = []
-    for proc in Path("/proc").glob("[0-9]*"):
-        try:
-            where = os.readlink(proc / "cwd") + (proc / "cmdline").read_text()
-        except OSError:
-            continue
-        if "quadlib-grade-looping-" in where:
-            left.append(proc.name)
-    assert not left, f"processes of the looping submission still running: {left}"
+    assert not processes_of("looping")
 
 
 # -- one at a time into one folder ------------------------------------------------------------------
@@ -196,3 +190,32 @@ def test_bad_grading_options_exit_2_with_one_line(built, tmp_path, options, mess
     submission = submit(tmp_path / "subs", "alice", built / "student" / NOTEBOOK)
     result = grade_cli(built, tmp_path / "results", submission, options=options)
     assert result.returncode == 2 and result.stderr.count("\n") == 1 and message in result.stderr
+
+
+def processes_of(student: str) -> list[str]:
+    """The processes (a grading process, its kernel) working in ``student``'s temporary folder."""
+    found = []
+    for proc in Path("/proc").glob("[0-9]*"):
+        try:
+            where = os.readlink(proc / "cwd") + (proc / "cmdline").read_text()
+        except OSError:
+            continue
+        if f"quadlib-grade-{student}-" in where:
+            found.append(proc.name)
+    return found
+
+
+def test_an_interrupted_batch_files_nothing_and_leaves_no_process(built, tmp_path):
+    submission = submit(tmp_path / "subs", "stopped", built / "student" / NOTEBOOK, extra="while True:\n    pass")
+    command = [sys.executable, "-m", "quadlib", "course", "grade", "--autograder",
+               str(built / "autograder" / f"{NAME}.zip"), "--out", str(tmp_path / "results"), str(submission)]
+    batch = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    for _ in range(600):
+        if processes_of("stopped"):
+            break
+        time.sleep(0.5)
+    time.sleep(5)
+    batch.send_signal(signal.SIGINT)
+    batch.communicate(timeout=60)
+    time.sleep(2)
+    assert not processes_of("stopped") and not (tmp_path / "results" / "stopped").exists()

@@ -268,9 +268,12 @@ class Batch:
     def __init__(self):
         self.running: set[subprocess.Popen] = set()
         self.lock = threading.Lock()
+        self.stopped = False
 
     def run(self, autograder: Path, submission: Path, result: Path, timeout: float) -> tuple[dict, float]:
         """Run ``quadlib.course.otter_run`` on a copy of the submission's folder; (its run.json, seconds)."""
+        if self.stopped:
+            raise KeyboardInterrupt
         scratch = result.parent
         notebook = _copy_folder(submission, scratch / "submission")
         result.mkdir()
@@ -295,6 +298,8 @@ class Batch:
                 with self.lock:
                     self.running.discard(process)
         seconds = time.monotonic() - started
+        if self.stopped:  # the batch was interrupted: nothing of this run is filed
+            raise KeyboardInterrupt
         if not (result / "run.json").is_file():
             last = ((result / "log.txt").read_text().strip().splitlines() or [f"exit status {process.returncode}"])[-1]
             return {"status": "otter failed", "reason": f"the grading process stopped: {last}", "raised": []}, seconds
@@ -302,6 +307,7 @@ class Batch:
 
     def stop(self) -> None:
         with self.lock:
+            self.stopped = True
             for process in list(self.running):
                 kill_tree(process)
 

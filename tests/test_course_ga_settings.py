@@ -1,6 +1,5 @@
 """Notebook 03's slider callback: the mutation rate and the elites of the paper's GA on the sphere world."""
 
-import numpy as np
 from matplotlib.figure import Figure
 
 from quadlib.course.experiments.ga_settings import GENERATIONS, SEEDS, draw_settings, sphere_runs

@@ -157,7 +157,8 @@ def test_a_link_taking_a_number_from_the_wrong_place_is_named(capsys, wrong, sai
 
 
 def test_a_link_without_the_contact_block_fails(capsys):
-    no_contact = lambda *args: re.sub(r"    <contact>.*?</contact>\n", "", nb04.reference_link_urdf(*args), flags=re.S)
+    def no_contact(*args):
+        return re.sub(r"    <contact>.*?</contact>\n", "", nb04.reference_link_urdf(*args), flags=re.S)
     assert nb04.check_link_urdf(no_contact) is False
     assert "contact" in problems(capsys)[0]
 

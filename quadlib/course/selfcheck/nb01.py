@@ -61,9 +61,9 @@ def _mistakes():
         ("nothing is converted: max_angle, offset and phase are all in degrees; "
          f"convert each with {CONVERT}.",
          lambda t, a, o, p, f: o + a * np.sin(f * t + p)),
-        (f"max_angle is in degrees too: multiply the sine by max_angle * math.pi / 180.0.",
+        ("max_angle is in degrees too: multiply the sine by max_angle * math.pi / 180.0.",
          lambda t, a, o, p, f: rad(o) + a * np.sin(f * t + rad(p))),
-        (f"offset is in degrees too: add offset * math.pi / 180.0.",
+        ("offset is in degrees too: add offset * math.pi / 180.0.",
          lambda t, a, o, p, f: o + rad(a) * np.sin(f * t + rad(p))),
         ("frequency is already in radians per step: use it as it is, without converting it.",
          lambda t, a, o, p, f: rad(o) + rad(a) * np.sin(rad(f) * t + rad(p))),

@@ -13,7 +13,7 @@ from nbformat.v4 import new_code_cell as code, new_markdown_cell as md, new_note
 
 from quadlib.course.grade import (GRADEBOOK, Graded, autograder_questions, failed_checks, failed_messages,
                                   file_result, question_scores, student_names, summary, write_gradebook)
-from quadlib.course.otter_run import raised_cells
+from quadlib.course.otter_run import _extra_files, raised_cells
 from quadlib.errors import ConfigError
 
 NAME = "01-synthetic.ipynb"
@@ -188,3 +188,13 @@ def test_the_cells_that_raised_are_numbered_in_the_submission_past_the_cells_ott
                                             traceback=[])]
     assert raised_cells(submitted, executed) == [{"cell": 3, "first_line": "1 / 0",
                                                    "error": "ZeroDivisionError: division by zero"}]
+
+
+def test_the_files_beside_a_submission_are_its_folder_s_top_level_files_without_notebooks(tmp_path):
+    # otter 7.0.0 cannot copy a file of a subfolder (it makes the folder in the wrong place and fails)
+    (tmp_path / "01-x.ipynb").write_text("{}")
+    (tmp_path / "02-y.ipynb").write_text("{}")
+    (tmp_path / "data.csv").write_text("1,2\n")
+    (tmp_path / "figures").mkdir()
+    (tmp_path / "figures" / "nb01-a.svg").write_text("<svg/>")
+    assert _extra_files(tmp_path, tmp_path / "01-x.ipynb") == ["data.csv"]

@@ -63,9 +63,13 @@ def raised_cells(submitted, executed) -> list[dict]:
 
 
 def _extra_files(folder: Path, notebook: Path) -> list[str]:
-    """The folder's files besides notebooks (relative to it): otter copies them beside the submission."""
-    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*")
-                  if p.is_file() and p.suffix != ".ipynb" and ".ipynb_checkpoints" not in p.parts)
+    """The folder's own files besides notebooks (names relative to it): otter copies them beside the submission.
+
+    Only the folder's top level: otter 7.0.0 makes the wrong folder for a file in a subfolder
+    (``AG/figures`` where it copies to ``AG/submission/figures``) and the whole run fails with
+    FileNotFoundError, so subfolders (the editions' ``figures/``, which grading never reads) stay out.
+    """
+    return sorted(p.name for p in folder.iterdir() if p.is_file() and p.suffix != ".ipynb")
 
 
 def run(autograder: Path, submission: Path, folder: Path) -> dict:

@@ -11,6 +11,7 @@
   time or a target fitness: whichever comes first) -> ``Run``.
 - ``methods``: the optimisers by name; ``at_equal_evaluations`` compares them; ``EVOLVE_METHODS``,
   what ``evolve(..., method=NAME)`` runs: "paper-ga", "gaussian-ga", "cmaes", "live".
+- ``spaces``: ``SPACES`` / ``get_space``, genome encodings (full, mirror, template) from the unit cube to 26 genes.
 - ``screening``: ``ScreenedEvaluator``, the fitness cache and screened rollouts of the ``live`` method.
 - ``evaluators``: serial, process pool, any Executor, Dask.
 - ``checkpoint``: atomic JSON checkpoints; ``progress``: the one progress line.
@@ -28,11 +29,12 @@ from quadlib.evolution.history import best_so_far, without_timing
 from quadlib.evolution.driver import Limits, Run, drive
 from quadlib.evolution.methods import EVOLVE_METHODS, METHODS, TROT_FITNESS, at_equal_evaluations, optimizer_for
 from quadlib.evolution.screening import ScreenedEvaluator
+from quadlib.evolution.spaces import SPACES, get_space
 from quadlib.evolution.run import EvolutionResult, RunInterrupted, evolve, load_result
 from quadlib.worlds.spec import WORLDS, WorldError, WorldSpec
 
 __all__ = ["CMAES", "CheckpointError", "ConfigError", "DaskEvaluator", "EvaluationError", "Evaluator",
            "EVOLVE_METHODS", "EvolutionResult", "ExecutorEvaluator", "GAConfig", "GeneticAlgorithm", "Limits", "METHODS",
-           "PoolEvaluator", "RandomSearch", "Run", "RunInterrupted", "ScreenedEvaluator", "SerialEvaluator", "TROT_FITNESS", "WORLDS", "WorkerDiedError",
-           "WorldError", "WorldSpec", "at_equal_evaluations", "best_so_far", "drive", "evolve", "load_result",
+           "PoolEvaluator", "RandomSearch", "Run", "RunInterrupted", "SPACES", "ScreenedEvaluator", "SerialEvaluator", "TROT_FITNESS", "WORLDS", "WorkerDiedError",
+           "WorldError", "WorldSpec", "at_equal_evaluations", "best_so_far", "drive", "evolve", "get_space", "load_result",
            "make_evaluator", "optimizer_for", "without_timing"]

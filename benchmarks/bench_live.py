@@ -67,7 +67,7 @@ def measure_rate(genomes: int = 30, workers: int = 2) -> dict:
             "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
 
 
-def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str) -> dict:
+def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str, workers: int = 2) -> dict:
     """One run of ``method`` until the Trot is passed or ``budget`` episodes are spent; saved under data/live/."""
     from quadlib.course.experiments.live import TROT_FITNESS
     from quadlib.evolution import WorldSpec, evolve
@@ -82,7 +82,7 @@ def run_one(method: str, seed: int, budget: int, options: dict, name: str, comma
         partial.write_text(json.dumps({"method": method, "seed": seed, "options": options, "command": command,
                                        "budget_episodes": budget, "history": rows}))
 
-    result = evolve(WorldSpec(), method=method, seed=seed, workers=2, episodes=budget, target=TROT_FITNESS,
+    result = evolve(WorldSpec(), method=method, seed=seed, workers=workers, episodes=budget, target=TROT_FITNESS,
                     method_options=options, stream=sys.stdout, report_every=100, callback=keep_partial)
     for row in result.history:  # small files: the best genome of the run is kept, not every row's
         row.pop("best_genome", None)
@@ -110,6 +110,8 @@ def main(argv=None) -> int:
     run.add_argument("--name", default=None, help="file stem under data/live (default: the method)")
     run.add_argument("--option", action="append", default=[], metavar="KEY=JSON",
                      help="a setting of the method (e.g. population=20)")
+    run.add_argument("--workers", type=int, default=2,
+                     help="pool workers (default 2; results at equal episodes do not depend on it, wall times do)")
     run.add_argument("--budget", type=float, default=None,
                      help="episodes (default: 300 s at the quiet rate); the levers use 566, 120 s")
     sub.add_parser("table")
@@ -127,7 +129,7 @@ def main(argv=None) -> int:
         budget = int(round(CAP_S * quiet_rate())) if args.budget is None else int(args.budget)
         options = {k: json.loads(v) for k, v in (o.split("=", 1) for o in args.option)}
         for seed in args.seeds:
-            data = run_one(args.method, seed, budget, options, args.name or args.method, command)
+            data = run_one(args.method, seed, budget, options, args.name or args.method, command, args.workers)
             reached = data.get("reached") or {}
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)

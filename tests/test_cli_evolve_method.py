@@ -80,3 +80,21 @@ def test_bad_values_exit_2_with_one_line_naming_the_problem(tmp_path, capsys, ar
     status, _ = evolve_cli(tmp_path, *args, "--generations", "1")
     err = capsys.readouterr().err.strip()
     assert status == 2 and len(err.splitlines()) == 1 and named in err
+
+
+def test_space_is_recorded_in_the_result_and_its_command_and_the_best_is_26_genes(tmp_path):
+    status, data = evolve_cli(tmp_path, "--method", "live", "--space", "mirror", "--population", "5",
+                              "--generations", "2")
+    assert status == 0 and data["config"]["space"] == "mirror" and "--space mirror" in data["command"]
+    assert len(data["best_genome"]) == 26
+
+
+def test_without_space_the_method_searches_its_own(tmp_path):
+    _, data = evolve_cli(tmp_path, "--generations", "1")
+    assert data["config"]["space"] == EVOLVE_METHODS["paper-ga"][1]["space"] and "--space" not in data["command"]
+
+
+def test_an_unknown_space_exits_2_naming_the_known_ones(tmp_path, capsys):
+    status, _ = evolve_cli(tmp_path, "--space", "diagonal", "--generations", "1")
+    err = capsys.readouterr().err
+    assert status == 2 and "--space" in err and "mirror" in err

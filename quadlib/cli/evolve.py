@@ -6,11 +6,13 @@
         --population 30 --generations 20 --seed 1 --workers 2 --out run.json \\
         [--checkpoint run.ckpt.json] [--resume] [--steps 2500] [--scheduler tcp://host:8786]
         [--mutation point|gaussian] [--mutation-rate P]
-        [--method paper-ga|gaussian-ga|cmaes|live] [--time-limit SECONDS] [--target FITNESS]
+        [--method paper-ga|gaussian-ga|cmaes|live] [--space full|mirror|template]
+        [--time-limit SECONDS] [--target FITNESS]
 
 ``--method`` picks the optimiser (``quadlib.evolution.methods.EVOLVE_METHODS``; ``paper-ga``,
 the default, is the paper's GA exactly as without it); each has its own population, which
-``--population`` changes. ``--time-limit`` and ``--target`` stop the run when reached (with
+``--population`` changes; ``--space`` what it searches (``quadlib.evolution.spaces.SPACES``;
+default the method's own; the saved best is always the 26 genes). ``--time-limit`` and ``--target`` stop the run when reached (with
 neither, and no ``--generations``, the run is 20 generations). Every history row records
 ``elapsed_s`` and ``evaluations`` (cumulative); ``config`` records the method and its settings.
 
@@ -29,6 +31,7 @@ from pathlib import Path
 from quadlib.cli.args import CliError, count, finite, frequency, out_file, positive, probability, seed, steps, workers
 from quadlib.evolution.methods import EVOLVE_METHODS
 from quadlib.evolution.operators import MUTATIONS
+from quadlib.evolution.spaces import SPACES
 from quadlib.fitness import FITNESSES
 from quadlib.gait import GaitError
 
@@ -51,6 +54,10 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     ev.add_argument("--method", choices=tuple(EVOLVE_METHODS), default="paper-ga", metavar="NAME",
                     help="the optimiser: " + "; ".join(f"{name}: {text}" for name, (text, _) in EVOLVE_METHODS.items())
                     .replace("%", "%%") + " (default paper-ga)")
+    ev.add_argument("--space", choices=tuple(SPACES), default=None, metavar="NAME",
+                    help="the genome encoding searched: " + "; ".join(
+                        f"{name}: {space.dim} numbers" for name, space in SPACES.items())
+                    + " (default: the method's own; the best is saved as 26 genes)")
     ev.add_argument("--population", type=count, default=None,
                     help="individuals per generation (default: the method's; 30 for paper-ga)")
     ev.add_argument("--generations", type=count, default=None,
@@ -84,6 +91,8 @@ def command_line(args) -> str:
              "--fitness", args.fitness]
     if args.method != "paper-ga":
         words += ["--method", args.method]
+    if args.space is not None:
+        words += ["--space", args.space]
     if population(args) is not None:
         words += ["--population", str(population(args))]
     if generations(args) is not None:
@@ -175,7 +184,7 @@ def run(args) -> int:
         result = evolve(spec, config, generations=generations(args), seed=args.seed, workers=args.workers or 1,
                         client=client, checkpoint=args.checkpoint, resume=args.resume,
                         stream=None if args.quiet else sys.stdout, method=args.method, time_limit=args.time_limit,
-                        target=args.target, method_options=options)
+                        target=args.target, method_options=options, space=args.space)
     except (CheckpointError, ConfigError) as exc:
         return _error(str(exc))
     except (EvaluationError, OSError) as exc:

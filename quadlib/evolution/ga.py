@@ -43,14 +43,22 @@ class GeneticAlgorithm:
     there is cumulative: the elites are not counted again).
     """
 
-    def __init__(self, config: GAConfig | None = None, seed=None):
+    def __init__(self, config: GAConfig | None = None, seed=None, restart_after: int | None = None):
+        """``restart_after`` (not the paper's; None: never): once the best has not improved for that
+        many generations (counted from the last improvement or restart), the next generation is a
+        restart: the elites kept, everyone else a random immigrant (its history row has ``restart``)."""
+        if restart_after is not None and (isinstance(restart_after, bool) or not isinstance(restart_after, int)
+                                          or restart_after < 1):
+            raise ValueError(f"restart_after must be a whole number of generations >= 1 (or None), got {restart_after!r}")
         self.config = config if config is not None else GAConfig()
+        self.restart_after = restart_after
         self.rng = np.random.default_rng(seed)
         self.generation = 0
         self.population: np.ndarray | None = None
         self.fitness: np.ndarray | None = None
         self.history: list[dict] = []
         self._pending = None  # (genomes, fitness with NaN where unknown, mask of the unknown)
+        self._restarting = False  # the pending generation is a restart
 
     # -- the loop ---------------------------------------------------------------------
     def ask(self) -> np.ndarray:
@@ -79,6 +87,8 @@ class GeneticAlgorithm:
         self._pending = None
         record = generation_record(self.generation, self.fitness, evaluations_done(self.history) + fitness.size,
                                    self.population[0])
+        if self._restarting:
+            record["restart"] = True
         self.history.append(record)
         self.generation += 1
         return record
@@ -113,9 +123,23 @@ class GeneticAlgorithm:
         genomes = random_genomes(self.rng, self.config.bounds, n)
         return genomes, np.full(n, np.nan), np.ones(n, dtype=bool)
 
+    def stalled_for(self) -> int:
+        """Generations since the best last improved, or since the last restart, whichever is later."""
+        best, since = None, 0
+        for i, row in enumerate(self.history):
+            better = row["best_fitness"] is not None and (best is None or row["best_fitness"] > best)
+            if better:
+                best = row["best_fitness"]
+            if better or row.get("restart"):
+                since = i
+        return len(self.history) - 1 - since
+
     def _next_generation(self):
         cfg, rng = self.config, self.rng
         n_elites, n_children = cfg.n_elites, cfg.n_children
+        self._restarting = self.restart_after is not None and self.stalled_for() >= self.restart_after
+        if self._restarting:
+            n_children = 0
         children = []
         if n_children:
             pairs = cfg.select_fn(rng, self.fitness, (n_children + 1) // 2)
@@ -123,7 +147,7 @@ class GeneticAlgorithm:
                 for child in cfg.crossover_fn(rng, self.population[i], self.population[j]):
                     if len(children) < n_children:
                         children.append(cfg.mutation_fn(rng, child, cfg.bounds, cfg.mutation_rate))
-        immigrants = random_genomes(rng, cfg.bounds, cfg.n_immigrants)
+        immigrants = random_genomes(rng, cfg.bounds, cfg.population - n_elites - len(children))
         genomes = np.concatenate([self.population[:n_elites], np.reshape(children, (-1, self.population.shape[1])),
                                   immigrants])
         known = np.full(cfg.population, np.nan)

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from quadlib.bounds import GeneBounds
 from quadlib.errors import ConfigError
 from quadlib.io import shipped
 from quadlib.evolution.cmaes import CMAES
@@ -30,6 +31,7 @@ from quadlib.evolution.ga import GeneticAlgorithm
 from quadlib.evolution.history import evaluations_done
 from quadlib.evolution.random_search import RandomSearch
 from quadlib.evolution.screening import ScreenedEvaluator
+from quadlib.evolution.spaces import InSpace, get_space
 
 METHODS = ("ga", "cma-es", "random")
 REPORT_EVERY = 100  # evaluations between two progress lines of a compared run
@@ -71,27 +73,31 @@ TROT_FITNESS = reference_fitness("trot")  # 9.0576..., |x| - |y| of the paper's 
 
 
 # -- the methods ``evolve(..., method=NAME)`` and ``quadlib evolve --method NAME`` run -------------------
-# Each is an optimiser with its settings (plain JSON, saved in the result); ``live`` also
-# evaluates through a ``screening.ScreenedEvaluator``. The paper's GA is the default.
+# Each is an optimiser with its settings (plain JSON, saved in the result). The settings say
+# everything: "space" (``spaces.SPACES``: what the optimiser searches; "full" is the paper's
+# 25 free genes), "restart_after" (the GA's restart rule, None: never), and, when present,
+# "check_step" / "keep_fraction" / "cache" (the run evaluates through a
+# ``screening.ScreenedEvaluator``). The paper's GA is the default.
 # live: the paper's GA's shape (2 elites, 9 pairs, 10 random immigrants) with Gaussian mutation,
 # every rollout looked at after 400 of its 2500 steps and only the top 30% (by the batch before)
 # run to the end; measured one lever at a time in benchmarks/README.md ("Beat the Trot").
-LIVE_SETTINGS = {"population": 30, "elites": 2, "pairs": 9, "mutation": "gaussian", "mutation_rate": 0.1,
-                 "check_step": 400, "keep_fraction": 0.3, "cache": True}
+GA_DEFAULTS = {"population": 30, "elites": 2, "pairs": 9, "space": "full", "restart_after": None}
+SCREENED = {"check_step": 400, "keep_fraction": 0.3, "cache": True}
+LIVE_SETTINGS = {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1, **SCREENED}
 EVOLVE_METHODS = {
     "paper-ga": ("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% per child",
-                 {"population": 30, "elites": 2, "pairs": 9, "mutation": "point", "mutation_rate": 0.01}),
+                 {**GA_DEFAULTS, "mutation": "point", "mutation_rate": 0.01}),
     "gaussian-ga": ("the paper's GA with Gaussian mutation (each gene with probability 0.1 moves by "
                     "N(0, (0.1 x its range)^2))",
-                    {"population": 30, "elites": 2, "pairs": 9, "mutation": "gaussian", "mutation_rate": 0.1}),
+                    {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1}),
     "cmaes": ("CMA-ES (the cma package), population 13, sigma0 0.25 of each gene's range",
-              {"population": None, "sigma0": 0.25}),
+              {"population": None, "sigma0": 0.25, "space": "full"}),
     "live": ("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation, a "
              "fitness cache, and rollouts screened at step 400 (only the top 30% go on; every reported "
              "fitness is the full 2500-step one)", LIVE_SETTINGS),
 }
 GA_FIELDS = ("population", "elites", "pairs", "mutation", "mutation_rate")
-SCREEN_FIELDS = ("check_step", "keep_fraction", "cache")
+SCREEN_FIELDS = tuple(SCREENED)
 
 
 def method_settings(method: str, **changes) -> dict:
@@ -103,17 +109,33 @@ def method_settings(method: str, **changes) -> dict:
     if unknown:
         raise ConfigError(f"method {method!r} has no setting(s) {unknown}; its settings are {sorted(settings)}")
     settings.update(changes)
+    get_space(settings["space"])  # an unknown space fails here, naming the known ones
     return settings
 
 
 def method_optimizer(method: str, settings: dict, bounds, seed):
-    """The optimiser of ``method`` with ``settings`` (from ``method_settings``) over ``bounds``."""
-    if method == "cmaes":
+    """The optimiser of ``method`` with ``settings`` (from ``method_settings``) over ``bounds``.
+
+    In a space other than "full" the optimiser searches the space's unit cube and is wrapped
+    in ``spaces.InSpace`` (it asks and reports 26 genes); the bounds must then be the paper's
+    with the frequency fixed.
+    """
+    space = get_space(settings.get("space", "full"))
+    searched = bounds
+    if space.name != "full":
+        frequency = float(bounds.low[0])
+        if bounds != GeneBounds.paper(frequency=frequency):
+            raise ConfigError(f"space {space.name!r} maps to the paper's bounds with a fixed frequency, "
+                              f"not to {bounds!r}")
+        searched = space.bounds()
+    if "sigma0" in settings:
         if seed is None:
             raise ConfigError("cmaes needs a whole-number seed >= 1")
-        return CMAES(bounds, seed=seed, sigma0=settings["sigma0"], popsize=settings["population"])
-    config = GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS})
-    return GeneticAlgorithm(config, seed=seed)
+        optimizer = CMAES(searched, seed=seed, sigma0=settings["sigma0"], popsize=settings["population"])
+    else:
+        config = GAConfig(bounds=searched, **{k: settings[k] for k in GA_FIELDS})
+        optimizer = GeneticAlgorithm(config, seed=seed, restart_after=settings.get("restart_after"))
+    return optimizer if space.name == "full" else InSpace(optimizer, space, float(bounds.low[0]))
 
 
 @dataclass(frozen=True)
@@ -123,19 +145,31 @@ class MethodPlan:
     name: str
     config: GAConfig
     settings: dict
-    checkpoints: bool
+
+    @property
+    def screened(self) -> bool:
+        """Whether the run evaluates through a ``ScreenedEvaluator`` (its settings name a check step)."""
+        return "check_step" in self.settings
+
+    @property
+    def checkpoints(self) -> bool:
+        """Only the GA over the paper's genes without screening or restarts keeps checkpoints."""
+        s = self.settings
+        return ("sigma0" not in s and not self.screened and s.get("space", "full") == "full"
+                and s.get("restart_after") is None)
 
     def wrap(self, evaluator, spec):
-        """The evaluator the optimiser sees: ``live``'s cache and screening around ``evaluator``, else itself."""
-        if self.name != "live":
+        """The evaluator the optimiser sees: the cache and screening around ``evaluator``, else itself."""
+        if not self.screened:
             return evaluator
         check = self.settings["check_step"]
         return ScreenedEvaluator(evaluator, spec, check_step=check if check is not None and check < spec.steps else None,
                                  keep_fraction=self.settings["keep_fraction"], cache=self.settings["cache"])
 
 
-def plan_method(method: str | None, config: GAConfig | None = None, options: dict | None = None) -> MethodPlan:
-    """The plan of ``method`` (None: "paper-ga").
+def plan_method(method: str | None, config: GAConfig | None = None, options: dict | None = None,
+                space: str | None = None) -> MethodPlan:
+    """The plan of ``method`` (None: "paper-ga"), searching ``space`` (None: the method's own).
 
     For "paper-ga" a given ``config`` is the GA, whole (``evolve(spec, config)`` as
     always); for the other methods only its bounds are used and ``options`` change
@@ -143,16 +177,18 @@ def plan_method(method: str | None, config: GAConfig | None = None, options: dic
     """
     name = "paper-ga" if method is None else method
     options = dict(options or {})
+    if space is not None:
+        options["space"] = space
     if name == "paper-ga" and config is not None:
-        if options:
+        if set(options) - {"space"}:
             raise ConfigError("give the paper's GA either a config or method options, not both")
-        return MethodPlan(name, config, {k: config.to_dict()[k] for k in GA_FIELDS}, True)
+        settings = {**method_settings(name, **options), **{k: config.to_dict()[k] for k in GA_FIELDS}}
+        return MethodPlan(name, config, settings)
     settings = method_settings(name, **options)
     bounds = config.bounds if config is not None else GAConfig().bounds
-    if name == "cmaes":
-        return MethodPlan(name, GAConfig(bounds=bounds), settings, False)
-    ga = GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS})
-    return MethodPlan(name, ga, settings, name != "live")
+    if "sigma0" in settings:
+        return MethodPlan(name, GAConfig(bounds=bounds), settings)
+    return MethodPlan(name, GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS}), settings)
 
 
 def record_costs(history, engine) -> None:

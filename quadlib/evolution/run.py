@@ -166,7 +166,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
            resume: bool = False, callback=None, stream=sys.stdout, *, method: str | None = None,
            time_limit: float | None = None, target: float | None = None, evaluations: int | None = None,
            episodes: float | None = None, method_options: dict | None = None,
-           report_every: int | None = None) -> EvolutionResult:
+           report_every: int | None = None, space: str | None = None) -> EvolutionResult:
     """Run an optimiser until the first of its limits; by default the paper's GA for 20 generations.
 
     spec: the world and fitness (default: the evaluator's, else ``WorldSpec()``: 3D, |x| - |y|, 2500 steps).
@@ -175,6 +175,8 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     method: a key of ``methods.EVOLVE_METHODS`` -- "paper-ga" (the default),
         "gaussian-ga", "cmaes", "live" (their settings: ``methods.EVOLVE_METHODS``);
         ``method_options`` change its settings (e.g. ``{"population": 20}``).
+    space: what the optimiser searches (a key of ``spaces.SPACES``; None: the method's own,
+        "full" for all but the ones that say otherwise); the result's genomes are 26 genes whatever it is.
     generations / evaluations / episodes / time_limit (s) / target (a fitness): the
         limits, whichever comes first (``driver.Limits``); with none of them, 20 generations.
     seed: an int (or None for fresh entropy: not reproducible; cmaes needs >= 1).
@@ -187,7 +189,9 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     stream: where the progress lines go (None: silent); ``report_every``: a line about
         every that many evaluations instead of every generation.
 
-    The result's ``config`` holds ``method`` and ``method_settings``; with a ``target``,
+    The result's ``best_genome`` / ``best_fitness`` are the best the run ever evaluated (with any
+    method and any number of elites). Its ``config`` holds ``method``, ``space`` and
+    ``method_settings``; with a ``target``,
     ``extras["reached"]`` says when the best first reached it (``methods.first_reached``).
     """
     if spec is None:
@@ -202,12 +206,12 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral)):
         raise ValueError(f"seed must be a whole number (or None), got {seed!r}: it is saved in the checkpoint")
     seed = None if seed is None else int(seed)
-    plan = plan_method(method, config, method_options)
+    plan = plan_method(method, config, method_options, space)
     limits = Limits(generations=generations, evaluations=evaluations, episodes=episodes, time_s=time_limit,
                     target_fitness=target)
     if checkpoint is not None and not plan.checkpoints:
-        raise ConfigError(f"method {plan.name!r} keeps no checkpoints (its cache and screening are not "
-                          "saved): leave out checkpoint")
+        raise ConfigError(f"method {plan.name!r} with these settings keeps no checkpoints (only a GA over the "
+                          "full space, without screening or restarts, does): leave out checkpoint")
     settings = run_settings(spec, plan.config, seed)
     optimizer = _start(spec, plan.config, seed, checkpoint, resume) if plan.checkpoints else \
         method_optimizer(plan.name, plan.settings, plan.config.bounds, seed)
@@ -232,8 +236,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     finally:
         if own:
             evaluator.close()
-    genome, best = (optimizer.best_genome, optimizer.best_fitness) if optimizer.generation and \
-        isinstance(optimizer, GeneticAlgorithm) else optimizer.best
+    genome, best = optimizer.best  # the best ever evaluated (not the last population's: elites=0 loses it)
     extras = {"evaluator": repr(engine), "stopped_by": run.stopped_by}
     if target is not None:
         extras["reached"] = first_reached(run, optimizer.history, target, getattr(engine, "costs", None))
@@ -241,7 +244,7 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
         history=optimizer.history, best_genome=None if genome is None else [float(g) for g in genome],
         best_fitness=best if math.isfinite(best) else None,
         config={**settings, "generations": generations, "frequency": plan.config.frequency, "method": plan.name,
-                "method_settings": plan.settings},
+                "space": plan.settings["space"], "method_settings": plan.settings},
         evaluations=evaluations_done(optimizer.history), elapsed_s=before + run.elapsed_s,
         wall_s=[round(r["elapsed_s"] - before, 3) for r in optimizer.history[first:]], extras=extras)
 

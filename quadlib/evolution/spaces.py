@@ -33,6 +33,7 @@ import numpy as np
 
 from quadlib.bounds import PAPER_ANGLE_MAX, PAPER_FORCE_MAX, PAPER_FREQUENCY, PAPER_PHASE_MAX, GeneBounds
 from quadlib.errors import ConfigError
+from quadlib.evolution.history import best_in_history
 from quadlib.gait import GENE_NAMES, N_GENES, gene_index
 
 FREE = tuple(GENE_NAMES[1:])  # the paper's 25 free genes: force and the 8 joints' triplets
@@ -192,3 +193,37 @@ def get_space(name: str) -> Space:
     if name not in SPACES:
         raise ConfigError(f"unknown search space {name!r}; spaces are {', '.join(SPACES)}")
     return SPACES[name]
+
+
+class InSpace:
+    """An optimiser searching ``space``'s unit cube, seen from outside as one over the 26 genes.
+
+    ``inner`` is any optimiser built over ``space.bounds()``; ``ask`` returns the genes of its
+    points (``space.to_genes`` at ``frequency``), ``tell`` passes the fitness on, and every
+    history row's ``best_genome`` is turned into its 26 genes, so the history, ``best`` and a
+    saved result hold gaits that replay as they are.
+    """
+
+    def __init__(self, inner, space: Space, frequency: float):
+        self.inner, self.space, self.frequency = inner, space, _frequency(frequency)
+
+    @property
+    def generation(self) -> int:
+        return self.inner.generation
+
+    @property
+    def history(self) -> list:
+        return self.inner.history
+
+    def ask(self) -> np.ndarray:
+        return self.space.to_genes(self.inner.ask(), self.frequency)
+
+    def tell(self, fitness) -> dict:
+        row = self.inner.tell(fitness)
+        row["best_genome"] = [float(g) for g in self.space.to_genes(np.asarray(row["best_genome"]), self.frequency)]
+        return row
+
+    @property
+    def best(self):
+        """The best (26 genes, fitness) evaluated so far; (None, nan) while no fitness was finite."""
+        return best_in_history(self.history)

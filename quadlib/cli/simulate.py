@@ -10,11 +10,14 @@ contradict the result; ``--steps`` may (a longer look), and the last line says s
 from __future__ import annotations
 
 import json
+import math
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
 
+from quadlib.bounds import GeneBounds
 from quadlib.cli.args import CliError, out_folder, steps as steps_type
 from quadlib.errors import GaitError, ResultError
 from quadlib.gait import (PAPER_GAITS, Gait, check_simulatable, gait_from_data, is_gait_name, load_gait,
@@ -135,9 +138,26 @@ def run_gait(gait: Gait, spec: WorldSpec, gif: bool = False):
         getattr(world, "close", lambda: None)()
 
 
+MAX_FREQUENCY = math.pi  # rad/step: two steps per cycle, the fastest sinusoid a step can show
+
+
+def bounds_warning(gait: Gait) -> str | None:
+    """One line naming the genes outside the paper's GA bounds (frequency: (0, pi] rad/step), or None."""
+    bad = [f"{v.name} = {v.value:.6g}" for v in GeneBounds.paper(frequency=gait.frequency).violations(gait)]
+    if not 0 < gait.frequency <= MAX_FREQUENCY:
+        bad.insert(0, f"frequency = {gait.frequency:.6g}")
+    if not bad:
+        return None
+    return ("quadlib: warning: the gait lies outside the paper's bounds (force 0-5 N*m, max angle and offset "
+            f"0-25 deg, phase 0-360 deg, frequency up to pi rad/step); simulated anyway: {', '.join(bad)}")
+
+
 def cmd_simulate(args) -> int:
     replay = load_replay(args.gait)
     spec = replay_spec(replay, args.world, args.steps)
+    warning = bounds_warning(replay.gait)
+    if warning:
+        print(warning, file=sys.stderr)
     if args.gif is not None:
         _check_gif_path(args.gif)
     rollout = run_gait(replay.gait, spec, gif=args.gif is not None)

@@ -36,10 +36,13 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import re
 import signal
+import sys
 import threading
 import time
 from concurrent.futures import BrokenExecutor, Executor, ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
@@ -48,6 +51,26 @@ from quadlib.worlds.spec import WorldSpec, evaluate_genome, warm_up
 
 PARENT_POLL = 0.25  # s between a pool worker's checks that its parent is alive
 _DIED = "it was killed or crashed (out of memory? a crash in the simulator?)"
+_GUARD = re.compile(r"""__name__\s*==\s*['"]__main__['"]|['"]__main__['"]\s*==\s*__name__""")
+
+
+def why_workers_died() -> str:
+    """The likely cause of a dead pool, for its error message.
+
+    A script that starts a pool at its top level, without ``if __name__ == "__main__":``,
+    is re-run from the top by every spawned worker, which then dies trying to start a pool
+    of its own: that is named when the main script's text has no such guard.
+    """
+    script = getattr(sys.modules.get("__main__"), "__file__", None)
+    try:
+        text = Path(script).read_text() if script and Path(script).suffix == ".py" else None
+    except (OSError, UnicodeDecodeError):
+        text = None
+    if text is not None and not _GUARD.search(text):
+        return (f"the script {script} starts the pool without `if __name__ == \"__main__\":` -- every worker "
+                "re-runs the script from the top and dies starting a pool of its own; put the script's work "
+                "under that guard")
+    return _DIED
 
 
 def as_batch(genomes) -> np.ndarray:
@@ -98,7 +121,7 @@ def run_chunks(executor: Executor, fn, first, chunks) -> list:
         futures = [executor.submit(fn, first, chunk) for chunk in chunks]
         return [f.result() for f in futures]
     except BrokenExecutor as exc:
-        raise WorkerDiedError(f"a worker process died while evaluating ({exc}); {_DIED}") from None
+        raise WorkerDiedError(f"a worker process died while evaluating ({exc}); {why_workers_died()}") from None
     except Exception as exc:
         for f in futures:
             f.cancel()

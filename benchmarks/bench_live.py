@@ -8,6 +8,7 @@
     python benchmarks/bench_live.py table                     # the tables of benchmarks/README.md
     python benchmarks/bench_live.py paper-ga-reach            # how often the paper's GA reaches its Trot
     python benchmarks/bench_live.py levers                    # best reached at equal episodes, lever by lever
+    python benchmarks/bench_live.py equal --episodes 150 283  # issue 18's levers: median best at equal episodes
 
 Every run: the exact 3D world, frequency 0.12, |x| - |y| over 2500 steps, the paper's bounds,
 2 pool workers, stopping when the best first exceeds the Trot (``TROT_FITNESS``) or at the
@@ -100,6 +101,54 @@ def quiet_rate() -> float:
     return json.loads(path.read_text())["evaluations_per_s"]
 
 
+LEVERS = {  # label -> file stem under data/live (seed N: STEM_seedN.json, or .partial.json while it runs)
+    "live (today: full space)": "live",
+    "space mirror": "levers/space_mirror",
+    "space template": "levers/space_template",
+    "restarts after 3 stalled generations": "levers/restart_after_3",
+}
+
+
+def lever_histories(stem: str, seeds=range(1, 6)) -> dict:
+    """seed -> (history rows, finished?) of the runs saved as ``stem`` (a finished file before a partial one)."""
+    found = {}
+    for seed in seeds:
+        for suffix, finished in ((".json", True), (".partial.json", False)):
+            path = OUT / f"{stem}_seed{seed}{suffix}"
+            if path.exists():
+                data = json.loads(path.read_text())
+                found[seed] = (data["history"], finished or data.get("stopped_by") is not None)
+                break
+    return found
+
+
+def best_at_episodes(rows, episodes: float, finished: bool):
+    """The best of the whole generations within ``episodes``; None if the run has not spent that much yet."""
+    spent = [r.get("episodes", r["evaluations"]) for r in rows]
+    if not finished and (not spent or spent[-1] < episodes):
+        return None
+    bests = [r["best_fitness"] for r, e in zip(rows, spent) if e <= episodes and r["best_fitness"] is not None]
+    return max(bests) if bests else None
+
+
+def print_equal(episodes=(150, 283), levers=None, stream=sys.stdout) -> None:
+    """Markdown: each lever's median best (range) at equal episodes over its seeds, and how many passed the Trot."""
+    from quadlib.evolution.methods import TROT_FITNESS
+
+    levers = LEVERS if levers is None else levers
+    head = " | ".join(f"best at {e:g} episodes ({e / quiet_rate():.0f} quiet s): median (range); passed" for e in episodes)
+    print(f"| lever | seeds | {head} |", file=stream)
+    print("| --- | ---: |" + " ---: |" * len(episodes), file=stream)
+    for label, stem in levers.items():
+        runs = lever_histories(stem)
+        cells = []
+        for e in episodes:
+            bests = [b for rows, done in runs.values() if (b := best_at_episodes(rows, e, done)) is not None]
+            cells.append("-" if not bests else f"{np.median(bests):.2f} ({min(bests):.2f}-{max(bests):.2f}); "
+                         f"{sum(b >= TROT_FITNESS for b in bests)} of {len(bests)}")
+        print(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |", file=stream)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="what", required=True)
@@ -117,6 +166,8 @@ def main(argv=None) -> int:
     sub.add_parser("table")
     sub.add_parser("paper-ga-reach")
     sub.add_parser("levers")
+    equal = sub.add_parser("equal")
+    equal.add_argument("--episodes", type=float, nargs="+", default=[150, 283])
     args = parser.parse_args(argv)
     command = shlex.join(["python", "benchmarks/bench_live.py", *(sys.argv[1:] if argv is None else argv)])
     if args.what == "rate":
@@ -133,6 +184,9 @@ def main(argv=None) -> int:
             reached = data.get("reached") or {}
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)
+        return 0
+    if args.what == "equal":
+        print_equal(args.episodes)
         return 0
     from quadlib.course.experiments.live import paper_ga_reach, print_frontier, print_levers, print_tables, saved_runs
     if args.what == "levers":

@@ -5,8 +5,9 @@ import pytest
 
 from quadlib.bounds import GeneBounds
 from quadlib.errors import ConfigError
-from quadlib.evolution import GAConfig, GeneticAlgorithm, SerialEvaluator, WorldSpec, evolve
-from quadlib.evolution.methods import EVOLVE_METHODS, method_optimizer, method_settings
+from quadlib.evolution import CMAES, GAConfig, GeneticAlgorithm, RandomSearch, SerialEvaluator, WorldSpec, evolve
+from quadlib.evolution.methods import EVOLVE_METHODS, OPTIMIZERS, method_optimizer, method_settings, optimizer_for
+from quadlib.evolution.run import plan_run
 from quadlib.evolution.spaces import SPACES, InSpace, get_space
 
 SPHERE = WorldSpec("sphere")
@@ -79,7 +80,7 @@ def test_without_elites_the_last_generation_can_be_worse_than_the_best_found(): 
 
 @pytest.mark.parametrize("method", list(EVOLVE_METHODS))
 def test_every_method_reports_the_best_it_ever_evaluated(method):
-    options = {} if method == "cmaes" else {"elites": 0}
+    options = {"elites": 0} if "elites" in EVOLVE_METHODS[method].settings else {}
     result = run(method, seed=2, generations=10, **options)
     assert result.best_fitness == _history_best(result)
 
@@ -126,3 +127,26 @@ def test_a_method_with_restarts_runs_and_records_them():
     result = run("live", seed=1, generations=12, restart_after=1, population=8, pairs=2)
     assert result.config["method_settings"]["restart_after"] == 1
     assert any(r.get("restart") for r in result.history)
+
+
+# -- one registry ------------------------------------------------------------------------------------------
+def test_every_method_names_a_builder_and_a_space():
+    assert all(m.settings["optimizer"] in OPTIMIZERS and m.settings["space"] in SPACES for m in EVOLVE_METHODS.values())
+
+
+@pytest.mark.parametrize("short, expected", [
+    ("ga", lambda cfg: GeneticAlgorithm(cfg, seed=3)),
+    ("cma-es", lambda cfg: CMAES(cfg.bounds, seed=3)),
+    ("random", lambda cfg: RandomSearch(cfg.bounds, seed=3, batch=cfg.population)),
+])
+def test_the_short_names_build_what_they_built_before_the_registry(short, expected):
+    config = GAConfig.paper(0.12, population=12)
+    assert np.array_equal(optimizer_for(short, config, 3).ask(), expected(config).ask())
+
+
+def test_planning_a_run_checks_its_arguments_before_anything_is_simulated():
+    with pytest.raises(ConfigError, match="keeps no checkpoints"):
+        plan_run(SPHERE, None, 2, 1, checkpoint="x.json", method="live")
+    planned = plan_run(SPHERE, None, None, 1, method="live", space="mirror", episodes=50)
+    assert planned.generations is None and planned.limits.episodes == 50
+    assert planned.method.settings["space"] == "mirror" and planned.method.screened

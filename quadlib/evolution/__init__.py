@@ -9,13 +9,15 @@
 - ``history``: the rows every optimiser records; ``best_so_far``.
 - ``driver``: ``drive(optimizer, evaluator, Limits(...))``, the one loop (generations, evaluations,
   time or a target fitness: whichever comes first) -> ``Run``.
-- ``methods``: the optimisers by name; ``at_equal_evaluations`` compares them; ``EVOLVE_METHODS``,
-  what ``evolve(..., method=NAME)`` runs: "paper-ga", "gaussian-ga", "cmaes", "live".
+- ``methods``: the one registry of methods, ``EVOLVE_METHODS`` (settings as data: "paper-ga",
+  "gaussian-ga", "cmaes", "random", "live", "live-v1"), ``build_optimizer``; ``at_equal_evaluations``
+  compares the short names ``METHODS`` ("ga", "cma-es", "random").
 - ``spaces``: ``SPACES`` / ``get_space``, genome encodings (full, mirror, template) from the unit cube to 26 genes.
 - ``screening``: ``ScreenedEvaluator``, the fitness cache and screened rollouts of the ``live`` method.
 - ``evaluators``: serial, process pool, any Executor, Dask.
 - ``checkpoint``: atomic JSON checkpoints; ``progress``: the one progress line.
-- ``run``: ``evolve``, a named method (default the paper's GA, with checkpoints and resume), through ``drive``.
+- ``run``: ``evolve``, a named method (default the paper's GA, with checkpoints and resume), through ``drive``:
+  ``plan_run`` (arguments checked), ``run_plan`` (driven), ``assemble`` (the result).
 """
 
 from quadlib.evolution.config import ConfigError, GAConfig

@@ -1,12 +1,19 @@
-"""The optimisers by name, and several of them at equal numbers of evaluations.
+"""The optimisers by name: one registry, settings as data, and several methods at equal evaluations.
 
-- ``METHODS``: "ga" (the paper's GA with the config given), "cma-es" (``CMAES``
-  on the config's bounds), "random" (``RandomSearch`` in the config's bounds,
-  a batch of the config's population).
-- ``optimizer_for(method, config, seed)``: one of them.
+- ``EVOLVE_METHODS``: name -> ``Method(text, settings)``, what ``evolve(..., method=NAME)``
+  and ``quadlib evolve --method NAME`` run. A method's settings are plain JSON (saved in
+  every result) and say everything it does: ``optimizer`` ("ga", "cmaes" or "random", the
+  builder in ``OPTIMIZERS``), its own numbers, ``space`` (``spaces.SPACES``: what it
+  searches), and, when present, ``check_step`` / ``keep_fraction`` / ``cache`` (it evaluates
+  through a ``screening.ScreenedEvaluator``).
+- ``build_optimizer(settings, bounds, seed)``: the optimiser of some settings -- the only
+  place an optimiser is built.
+- ``METHODS`` / ``optimizer_for(method, config, seed)``: the short names notebooks 03 and
+  07 compare -- "ga" (the paper's GA with the config given, whole), "cma-es" (the
+  ``cmaes`` method on the config's bounds), "random" (the ``random`` method, a batch of
+  the config's population).
 - ``at_equal_evaluations(...)``: every method with every seed for exactly the same
-  number of evaluations on one evaluator -- the GA against random search (notebook
-  03) and against CMA-ES (notebook 07) both run through it.
+  number of evaluations on one evaluator.
 
 "Equal evaluations" counts simulations, not generations: the GA does not
 re-simulate its elites (28 new genomes a generation after the first 30), CMA-ES
@@ -18,34 +25,121 @@ from __future__ import annotations
 import json
 import sys
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from quadlib.bounds import GeneBounds
 from quadlib.errors import ConfigError
 from quadlib.io import shipped
-from quadlib.evolution.cmaes import CMAES
+from quadlib.evolution.cmaes import CMA_SIGMA0, CMAES
 from quadlib.evolution.config import GAConfig
 from quadlib.evolution.driver import Limits, Run, drive
 from quadlib.evolution.ga import GeneticAlgorithm
 from quadlib.evolution.history import evaluations_done
-from quadlib.evolution.random_search import RandomSearch
+from quadlib.evolution.random_search import RANDOM_BATCH, RandomSearch
 from quadlib.evolution.screening import ScreenedEvaluator
 from quadlib.evolution.spaces import InSpace, get_space
 
-METHODS = ("ga", "cma-es", "random")
 REPORT_EVERY = 100  # evaluations between two progress lines of a compared run
+
+
+class Method(NamedTuple):
+    """A named method: what it is, in a sentence, and its settings (plain JSON)."""
+
+    text: str
+    settings: dict
+
+
+GA_DEFAULTS = {"optimizer": "ga", "population": 30, "elites": 2, "pairs": 9, "space": "full", "restart_after": None}
+SCREENED = {"check_step": 400, "keep_fraction": 0.3, "cache": True}
+# live-v1 (the first round's live): the paper's GA's shape (2 elites, 9 pairs, 10 random immigrants) with
+# Gaussian mutation, every rollout looked at after 400 of its 2500 steps and only the top 30% (by the
+# batch before) run to the end; measured one lever at a time in benchmarks/README.md ("Beat the Trot").
+LIVE_V1_SETTINGS = {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1, **SCREENED}
+LIVE_SETTINGS = dict(LIVE_V1_SETTINGS)
+EVOLVE_METHODS = {
+    "paper-ga": Method("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% "
+                       "per child", {**GA_DEFAULTS, "mutation": "point", "mutation_rate": 0.01}),
+    "gaussian-ga": Method("the paper's GA with Gaussian mutation (each gene with probability 0.1 moves by "
+                          "N(0, (0.1 x its range)^2))", {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1}),
+    "cmaes": Method("CMA-ES (the cma package), population 13, sigma0 0.25 of each gene's range",
+                    {"optimizer": "cmaes", "population": None, "sigma0": CMA_SIGMA0, "space": "full"}),
+    "random": Method("random search: 30 genomes a batch, uniform in the space searched",
+                     {"optimizer": "random", "population": RANDOM_BATCH, "space": "full"}),
+    "live": Method("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation, "
+                   "a fitness cache, and rollouts screened at step 400 (only the top 30% go on; every reported "
+                   "fitness is the full 2500-step one)", LIVE_SETTINGS),
+    "live-v1": Method("the first round's live method (the full space; kept to compare)", LIVE_V1_SETTINGS),
+}
+ALIASES = {"ga": "paper-ga", "cma-es": "cmaes", "random": "random"}  # the short names of the comparisons
+METHODS = tuple(ALIASES)
+GA_FIELDS = ("population", "elites", "pairs", "mutation", "mutation_rate")
+SCREEN_FIELDS = tuple(SCREENED)
+
+
+def method_settings(method: str, **changes) -> dict:
+    """The settings of ``method`` (a key of ``EVOLVE_METHODS``), with ``changes`` (each one a setting of it)."""
+    if method not in EVOLVE_METHODS:
+        raise ConfigError(f"unknown method {method!r}; methods are {', '.join(EVOLVE_METHODS)}")
+    settings = dict(EVOLVE_METHODS[method].settings)
+    unknown = sorted(set(changes) - set(settings))
+    if unknown:
+        raise ConfigError(f"method {method!r} has no setting(s) {unknown}; its settings are {sorted(settings)}")
+    settings.update(changes)
+    get_space(settings["space"])  # an unknown space fails here, naming the known ones
+    return settings
+
+
+def _ga(settings, bounds, seed, config=None):
+    config = GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS}) if config is None else \
+        config.replace(bounds=bounds)
+    return GeneticAlgorithm(config, seed=seed, restart_after=settings.get("restart_after"))
+
+
+def _cmaes(settings, bounds, seed, config=None):
+    if seed is None:
+        raise ConfigError("cmaes needs a whole-number seed >= 1")
+    return CMAES(bounds, seed=seed, sigma0=settings["sigma0"], popsize=settings["population"])
+
+
+def _random(settings, bounds, seed, config=None):
+    return RandomSearch(bounds, seed=seed, batch=settings["population"])
+
+
+OPTIMIZERS = {"ga": _ga, "cmaes": _cmaes, "random": _random}  # settings["optimizer"] -> its builder
+
+
+def build_optimizer(settings: dict, bounds: GeneBounds, seed, config: GAConfig | None = None):
+    """The optimiser ``settings`` describe, over ``bounds`` (a GA: ``config`` whole, if given).
+
+    In a space other than "full" the optimiser searches the space's unit cube and is wrapped
+    in ``spaces.InSpace`` (it asks and reports 26 genes); the bounds must then be the paper's
+    with the frequency fixed.
+    """
+    space = get_space(settings.get("space", "full"))
+    build = OPTIMIZERS[settings["optimizer"]]
+    if space.name == "full":
+        return build(settings, bounds, seed, config)
+    frequency = float(bounds.low[0])
+    if bounds != GeneBounds.paper(frequency=frequency):
+        raise ConfigError(f"space {space.name!r} maps to the paper's bounds with a fixed frequency, not to {bounds!r}")
+    return InSpace(build(settings, space.bounds(), seed, config), space, frequency)
+
+
+def method_optimizer(method: str, settings: dict, bounds, seed):
+    """The optimiser of ``method`` with ``settings`` (from ``method_settings``) over ``bounds``."""
+    return build_optimizer({**EVOLVE_METHODS[method].settings, **settings}, bounds, seed)
 
 
 def optimizer_for(method: str, config: GAConfig, seed):
     """The optimiser named ``method`` (one of ``METHODS``) over ``config``'s bounds, seeded with ``seed``."""
-    if method == "ga":
-        return GeneticAlgorithm(config, seed=seed)
-    if method == "cma-es":
-        return CMAES(config.bounds, seed=seed)
+    if method not in ALIASES:
+        raise ConfigError(f"unknown method {method!r}; methods are {', '.join(METHODS)}")
+    settings = method_settings(ALIASES[method])
     if method == "random":
-        return RandomSearch(config.bounds, seed=seed, batch=config.population)
-    raise ConfigError(f"unknown method {method!r}; methods are {', '.join(METHODS)}")
+        settings["population"] = config.population
+    return build_optimizer(settings, config.bounds, seed, config if method == "ga" else None)
 
 
 def at_equal_evaluations(config: GAConfig, evaluator, evaluations: int, seeds, methods=METHODS,
@@ -72,79 +166,14 @@ def reference_fitness(gait: str = "trot", fitness: str = "abs_x_minus_abs_y") ->
 TROT_FITNESS = reference_fitness("trot")  # 9.0576..., |x| - |y| of the paper's Trot
 
 
-# -- the methods ``evolve(..., method=NAME)`` and ``quadlib evolve --method NAME`` run -------------------
-# Each is an optimiser with its settings (plain JSON, saved in the result). The settings say
-# everything: "space" (``spaces.SPACES``: what the optimiser searches; "full" is the paper's
-# 25 free genes), "restart_after" (the GA's restart rule, None: never), and, when present,
-# "check_step" / "keep_fraction" / "cache" (the run evaluates through a
-# ``screening.ScreenedEvaluator``). The paper's GA is the default.
-# live: the paper's GA's shape (2 elites, 9 pairs, 10 random immigrants) with Gaussian mutation,
-# every rollout looked at after 400 of its 2500 steps and only the top 30% (by the batch before)
-# run to the end; measured one lever at a time in benchmarks/README.md ("Beat the Trot").
-GA_DEFAULTS = {"population": 30, "elites": 2, "pairs": 9, "space": "full", "restart_after": None}
-SCREENED = {"check_step": 400, "keep_fraction": 0.3, "cache": True}
-LIVE_SETTINGS = {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1, **SCREENED}
-EVOLVE_METHODS = {
-    "paper-ga": ("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% per child",
-                 {**GA_DEFAULTS, "mutation": "point", "mutation_rate": 0.01}),
-    "gaussian-ga": ("the paper's GA with Gaussian mutation (each gene with probability 0.1 moves by "
-                    "N(0, (0.1 x its range)^2))",
-                    {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1}),
-    "cmaes": ("CMA-ES (the cma package), population 13, sigma0 0.25 of each gene's range",
-              {"population": None, "sigma0": 0.25, "space": "full"}),
-    "live": ("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation, a "
-             "fitness cache, and rollouts screened at step 400 (only the top 30% go on; every reported "
-             "fitness is the full 2500-step one)", LIVE_SETTINGS),
-}
-GA_FIELDS = ("population", "elites", "pairs", "mutation", "mutation_rate")
-SCREEN_FIELDS = tuple(SCREENED)
-
-
-def method_settings(method: str, **changes) -> dict:
-    """The settings of ``method`` (a key of ``EVOLVE_METHODS``), with ``changes`` (each one a setting of it)."""
-    if method not in EVOLVE_METHODS:
-        raise ConfigError(f"unknown method {method!r}; methods are {', '.join(EVOLVE_METHODS)}")
-    settings = dict(EVOLVE_METHODS[method][1])
-    unknown = sorted(set(changes) - set(settings))
-    if unknown:
-        raise ConfigError(f"method {method!r} has no setting(s) {unknown}; its settings are {sorted(settings)}")
-    settings.update(changes)
-    get_space(settings["space"])  # an unknown space fails here, naming the known ones
-    return settings
-
-
-def method_optimizer(method: str, settings: dict, bounds, seed):
-    """The optimiser of ``method`` with ``settings`` (from ``method_settings``) over ``bounds``.
-
-    In a space other than "full" the optimiser searches the space's unit cube and is wrapped
-    in ``spaces.InSpace`` (it asks and reports 26 genes); the bounds must then be the paper's
-    with the frequency fixed.
-    """
-    space = get_space(settings.get("space", "full"))
-    searched = bounds
-    if space.name != "full":
-        frequency = float(bounds.low[0])
-        if bounds != GeneBounds.paper(frequency=frequency):
-            raise ConfigError(f"space {space.name!r} maps to the paper's bounds with a fixed frequency, "
-                              f"not to {bounds!r}")
-        searched = space.bounds()
-    if "sigma0" in settings:
-        if seed is None:
-            raise ConfigError("cmaes needs a whole-number seed >= 1")
-        optimizer = CMAES(searched, seed=seed, sigma0=settings["sigma0"], popsize=settings["population"])
-    else:
-        config = GAConfig(bounds=searched, **{k: settings[k] for k in GA_FIELDS})
-        optimizer = GeneticAlgorithm(config, seed=seed, restart_after=settings.get("restart_after"))
-    return optimizer if space.name == "full" else InSpace(optimizer, space, float(bounds.low[0]))
-
-
 @dataclass(frozen=True)
 class MethodPlan:
-    """How ``evolve`` runs a method: its name, GA config (bounds, and the GA's settings), settings, checkpoints."""
+    """How ``evolve`` runs a method: its name, GA config (the bounds; for a GA its settings), settings."""
 
     name: str
     config: GAConfig
     settings: dict
+    whole_config: bool = False  # the paper's GA given as a GAConfig, operators and all
 
     @property
     def screened(self) -> bool:
@@ -153,10 +182,14 @@ class MethodPlan:
 
     @property
     def checkpoints(self) -> bool:
-        """Only the GA over the paper's genes without screening or restarts keeps checkpoints."""
+        """Only a GA over the paper's genes without screening or restarts keeps checkpoints."""
         s = self.settings
-        return ("sigma0" not in s and not self.screened and s.get("space", "full") == "full"
+        return (s["optimizer"] == "ga" and not self.screened and s.get("space", "full") == "full"
                 and s.get("restart_after") is None)
+
+    def optimizer(self, seed):
+        """A fresh optimiser of this plan."""
+        return build_optimizer(self.settings, self.config.bounds, seed, self.config if self.whole_config else None)
 
     def wrap(self, evaluator, spec):
         """The evaluator the optimiser sees: the cache and screening around ``evaluator``, else itself."""
@@ -183,10 +216,10 @@ def plan_method(method: str | None, config: GAConfig | None = None, options: dic
         if set(options) - {"space"}:
             raise ConfigError("give the paper's GA either a config or method options, not both")
         settings = {**method_settings(name, **options), **{k: config.to_dict()[k] for k in GA_FIELDS}}
-        return MethodPlan(name, config, settings)
+        return MethodPlan(name, config, settings, whole_config=True)
     settings = method_settings(name, **options)
     bounds = config.bounds if config is not None else GAConfig().bounds
-    if "sigma0" in settings:
+    if settings["optimizer"] != "ga":
         return MethodPlan(name, GAConfig(bounds=bounds), settings)
     return MethodPlan(name, GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS}), settings)
 

@@ -42,7 +42,7 @@ from quadlib.evolution.driver import Limits, drive
 from quadlib.evolution.evaluators import Evaluator, make_evaluator
 from quadlib.evolution.ga import GeneticAlgorithm
 from quadlib.evolution.history import elapsed_before, evaluations_done, upgrade_history
-from quadlib.evolution.methods import first_reached, method_optimizer, plan_method, record_costs
+from quadlib.evolution.methods import MethodPlan, first_reached, plan_method, record_costs
 from quadlib.io import read_json, saved_file, write_json_atomic
 from quadlib.worlds.spec import WorldSpec
 
@@ -194,6 +194,41 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     ``method_settings``; with a ``target``,
     ``extras["reached"]`` says when the best first reached it (``methods.first_reached``).
     """
+    planned = plan_run(spec, config, generations, seed, evaluator, checkpoint, resume, method=method,
+                       time_limit=time_limit, target=target, evaluations=evaluations, episodes=episodes,
+                       method_options=method_options, space=space)
+    own = evaluator is None
+    if own:
+        evaluator = make_evaluator(planned.spec, workers=workers, client=client)
+    try:
+        done = run_plan(planned, evaluator, stream=stream, callback=callback, report_every=report_every)
+    finally:
+        if own:
+            evaluator.close()
+    return assemble(planned, done)
+
+
+@dataclass(frozen=True)
+class RunPlan:
+    """What ``evolve`` will do, checked: the world, the method's plan, the limits, the seed, the checkpoint."""
+
+    spec: WorldSpec
+    method: MethodPlan
+    limits: Limits
+    seed: int | None
+    generations: int | None
+    checkpoint: object = None
+    resume: bool = False
+
+    @property
+    def settings(self) -> dict:
+        return run_settings(self.spec, self.method.config, self.seed)
+
+
+def plan_run(spec, config, generations, seed, evaluator=None, checkpoint=None, resume=False, *, method=None,
+             time_limit=None, target=None, evaluations=None, episodes=None, method_options=None,
+             space=None) -> RunPlan:
+    """``evolve``'s arguments checked and turned into a ``RunPlan`` (no simulation yet)."""
     if spec is None:
         spec = getattr(evaluator, "spec", None) or WorldSpec()
     elif evaluator is not None and getattr(evaluator, "spec", spec) != spec:
@@ -205,22 +240,36 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
     generations = None if generations is None else int(generations)
     if seed is not None and (isinstance(seed, bool) or not isinstance(seed, numbers.Integral)):
         raise ValueError(f"seed must be a whole number (or None), got {seed!r}: it is saved in the checkpoint")
-    seed = None if seed is None else int(seed)
     plan = plan_method(method, config, method_options, space)
     limits = Limits(generations=generations, evaluations=evaluations, episodes=episodes, time_s=time_limit,
                     target_fitness=target)
     if checkpoint is not None and not plan.checkpoints:
         raise ConfigError(f"method {plan.name!r} with these settings keeps no checkpoints (only a GA over the "
                           "full space, without screening or restarts, does): leave out checkpoint")
-    settings = run_settings(spec, plan.config, seed)
-    optimizer = _start(spec, plan.config, seed, checkpoint, resume) if plan.checkpoints else \
-        method_optimizer(plan.name, plan.settings, plan.config.bounds, seed)
+    return RunPlan(spec, plan, limits, None if seed is None else int(seed), generations, checkpoint, resume)
+
+
+@dataclass
+class RunDone:
+    """What running a plan left: the optimiser, the driven ``Run``, the evaluator it saw, where this session began."""
+
+    optimizer: object
+    run: object
+    engine: object
+    first: int  # the optimiser's generation when this session started
+    before: float  # wall time of the earlier sessions, s
+
+
+def run_plan(planned: RunPlan, evaluator: Evaluator, stream=sys.stdout, callback=None,
+             report_every: int | None = None) -> RunDone:
+    """Drive the plan's optimiser on ``evaluator`` (wrapped as the method says), with checkpoints and Ctrl-C."""
+    plan, checkpoint, generations = planned.method, planned.checkpoint, planned.generations
+    optimizer = _start(planned.spec, plan.config, planned.seed, checkpoint, planned.resume) if plan.checkpoints \
+        else plan.optimizer(planned.seed)
     first, before = optimizer.generation, elapsed_before(optimizer.history)
+    settings = planned.settings
     save = None if checkpoint is None else (lambda opt: save_checkpoint(checkpoint, settings, opt.state_dict()))
-    own = evaluator is None
-    if own:
-        evaluator = make_evaluator(spec, workers=workers, client=client)
-    engine = plan.wrap(evaluator, spec)
+    engine = plan.wrap(evaluator, planned.spec)
     after = save if engine is evaluator else (lambda opt: record_costs(opt.history, engine))
     try:
         with _ctrl_c_at_generation_end(stream) as ctrl_c:
@@ -229,24 +278,28 @@ def evolve(spec: WorldSpec | None = None, config: GAConfig | None = None, genera
                     after(opt)
                 if ctrl_c() and (generations is None or opt.generation < generations):  # in the last one: done
                     raise KeyboardInterrupt
-            run = drive(optimizer, engine, limits, stream=stream, callback=callback, after_tell=after_tell,
+            run = drive(optimizer, engine, planned.limits, stream=stream, callback=callback, after_tell=after_tell,
                         report_every=report_every, failure_note=lambda opt: _kept(checkpoint, opt))
     except KeyboardInterrupt:
         raise RunInterrupted(optimizer.generation, checkpoint, saved_generations(checkpoint)) from None
-    finally:
-        if own:
-            evaluator.close()
+    return RunDone(optimizer, run, engine, first, before)
+
+
+def assemble(planned: RunPlan, done: RunDone) -> EvolutionResult:
+    """The ``EvolutionResult`` of a finished (or stopped) run; its best is the best ever evaluated."""
+    optimizer, run, plan = done.optimizer, done.run, planned.method
     genome, best = optimizer.best  # the best ever evaluated (not the last population's: elites=0 loses it)
-    extras = {"evaluator": repr(engine), "stopped_by": run.stopped_by}
+    extras = {"evaluator": repr(done.engine), "stopped_by": run.stopped_by}
+    target = planned.limits.target_fitness
     if target is not None:
-        extras["reached"] = first_reached(run, optimizer.history, target, getattr(engine, "costs", None))
+        extras["reached"] = first_reached(run, optimizer.history, target, getattr(done.engine, "costs", None))
     return EvolutionResult(
         history=optimizer.history, best_genome=None if genome is None else [float(g) for g in genome],
         best_fitness=best if math.isfinite(best) else None,
-        config={**settings, "generations": generations, "frequency": plan.config.frequency, "method": plan.name,
-                "space": plan.settings["space"], "method_settings": plan.settings},
-        evaluations=evaluations_done(optimizer.history), elapsed_s=before + run.elapsed_s,
-        wall_s=[round(r["elapsed_s"] - before, 3) for r in optimizer.history[first:]], extras=extras)
+        config={**planned.settings, "generations": planned.generations, "frequency": plan.config.frequency,
+                "method": plan.name, "space": plan.settings["space"], "method_settings": plan.settings},
+        evaluations=evaluations_done(optimizer.history), elapsed_s=done.before + run.elapsed_s,
+        wall_s=[round(r["elapsed_s"] - done.before, 3) for r in optimizer.history[done.first:]], extras=extras)
 
 
 def load_result(name_or_path) -> EvolutionResult:

@@ -105,7 +105,8 @@ LEVERS = {  # label -> file stem under data/live (seed N: STEM_seedN.json, or .p
     "live (today: full space)": "live",
     "space mirror": "levers/space_mirror",
     "space template": "levers/space_template",
-    "restarts after 3 stalled generations": "levers/restart_after_3",
+    "space template, population 20 (2 elites, 12 children, 6 immigrants)": "levers/template_population_20",
+    "restarts after 3 stalled generations (stopped: no restart yet at 58 episodes)": "unfinished/restart_after_3",
 }
 
 
@@ -144,7 +145,10 @@ def print_equal(episodes=(150, 283), levers=None, stream=sys.stdout) -> None:
         cells = []
         for e in episodes:
             bests = [b for rows, done in runs.values() if (b := best_at_episodes(rows, e, done)) is not None]
-            cells.append("-" if not bests else f"{np.median(bests):.2f} ({min(bests):.2f}-{max(bests):.2f}); "
+            if len(bests) < len(runs) or not bests:  # a median over the seeds that got there would flatter
+                cells.append(f"({len(bests)} of {len(runs)} runs got there)")
+                continue
+            cells.append(f"{np.median(bests):.2f} ({min(bests):.2f}-{max(bests):.2f}); "
                          f"{sum(b >= TROT_FITNESS for b in bests)} of {len(bests)}")
         print(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |", file=stream)
 

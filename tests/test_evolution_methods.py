@@ -150,3 +150,9 @@ def test_planning_a_run_checks_its_arguments_before_anything_is_simulated():
     planned = plan_run(SPHERE, None, None, 1, method="live", space="mirror", episodes=50)
     assert planned.generations is None and planned.limits.episodes == 50
     assert planned.method.settings["space"] == "mirror" and planned.method.screened
+
+
+def test_live_is_live_v1_in_the_mirror_space():
+    live, old = EVOLVE_METHODS["live"].settings, EVOLVE_METHODS["live-v1"].settings
+    assert live["space"] == "mirror" and old["space"] == "full"
+    assert {k: v for k, v in live.items() if k != "space"} == {k: v for k, v in old.items() if k != "space"}

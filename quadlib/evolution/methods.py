@@ -57,7 +57,10 @@ SCREENED = {"check_step": 400, "keep_fraction": 0.3, "cache": True}
 # Gaussian mutation, every rollout looked at after 400 of its 2500 steps and only the top 30% (by the
 # batch before) run to the end; measured one lever at a time in benchmarks/README.md ("Beat the Trot").
 LIVE_V1_SETTINGS = {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1, **SCREENED}
-LIVE_SETTINGS = dict(LIVE_V1_SETTINGS)
+# live (issue 18): live-v1 searching the mirror space (14 numbers: the right legs copy the left ones, their
+# phases shifted by one shared number). At 200 episodes its best was above live-v1's on each of seeds 1-5
+# (median 7.50 against 4.59; benchmarks/README.md, "Round 2").
+LIVE_SETTINGS = {**LIVE_V1_SETTINGS, "space": "mirror"}
 EVOLVE_METHODS = {
     "paper-ga": Method("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% "
                        "per child", {**GA_DEFAULTS, "mutation": "point", "mutation_rate": 0.01}),
@@ -67,10 +70,11 @@ EVOLVE_METHODS = {
                     {"optimizer": "cmaes", "population": None, "sigma0": CMA_SIGMA0, "space": "full"}),
     "random": Method("random search: 30 genomes a batch, uniform in the space searched",
                      {"optimizer": "random", "population": RANDOM_BATCH, "space": "full"}),
-    "live": Method("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation, "
-                   "a fitness cache, and rollouts screened at step 400 (only the top 30% go on; every reported "
-                   "fitness is the full 2500-step one)", LIVE_SETTINGS),
-    "live-v1": Method("the first round's live method (the full space; kept to compare)", LIVE_V1_SETTINGS),
+    "live": Method("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation "
+                   "in the mirror space (right legs copy the left ones, phases shifted), a fitness cache, and "
+                   "rollouts screened at step 400 (only the top 30% go on; every reported fitness is the full "
+                   "2500-step one)", LIVE_SETTINGS),
+    "live-v1": Method("the first round's live method: live in the full space (kept to compare)", LIVE_V1_SETTINGS),
 }
 ALIASES = {"ga": "paper-ga", "cma-es": "cmaes", "random": "random"}  # the short names of the comparisons
 METHODS = tuple(ALIASES)

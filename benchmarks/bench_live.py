@@ -102,16 +102,20 @@ def quiet_rate() -> float:
 
 
 LEVERS = {  # label -> file stem under data/live (seed N: STEM_seedN.json, or .partial.json while it runs)
-    "live (today: full space)": "live",
+    "live-v1 (the first round's live: full space)": ("levers/live_v1", "live"),  # after the idle run: moved
     "space mirror": "levers/space_mirror",
     "space template": "levers/space_template",
     "space template, population 20 (2 elites, 12 children, 6 immigrants)": "levers/template_population_20",
+    "space mirror, population 20 (2 elites, 12 children, 6 immigrants)": "levers/mirror_population_20",
     "restarts after 3 stalled generations (stopped: no restart yet at 58 episodes)": "unfinished/restart_after_3",
 }
 
 
-def lever_histories(stem: str, seeds=range(1, 6)) -> dict:
-    """seed -> (history rows, finished?) of the runs saved as ``stem`` (a finished file before a partial one)."""
+def lever_histories(stems, seeds=range(1, 6)) -> dict:
+    """seed -> (history rows, finished?) of the runs saved as ``stems`` (one stem, or several: the first
+    that has files; a finished file before a partial one)."""
+    stems = (stems,) if isinstance(stems, str) else stems
+    stem = next((s for s in stems if list(OUT.glob(f"{s}_seed*.json"))), stems[-1])
     found = {}
     for seed in seeds:
         for suffix, finished in ((".json", True), (".partial.json", False)):
@@ -153,6 +157,18 @@ def print_equal(episodes=(150, 283), levers=None, stream=sys.stdout) -> None:
         print(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |", file=stream)
 
 
+def print_equal_by_seed(episodes: float, levers=None, stream=sys.stdout) -> None:
+    """Markdown: each lever's best at ``episodes``, seed by seed (the seeds pair the levers: same first draws)."""
+    levers = LEVERS if levers is None else levers
+    print(f"| lever (best at {episodes:g} episodes) | seed 1 | seed 2 | seed 3 | seed 4 | seed 5 |", file=stream)
+    print("| --- |" + " ---: |" * 5, file=stream)
+    for label, stem in levers.items():
+        runs = lever_histories(stem)
+        cells = ["-" if seed not in runs or (b := best_at_episodes(runs[seed][0], episodes, runs[seed][1])) is None
+                 else f"{b:.2f}" for seed in range(1, 6)]
+        print(f"| {label} | " + " | ".join(cells) + " |", file=stream)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="what", required=True)
@@ -172,6 +188,8 @@ def main(argv=None) -> int:
     sub.add_parser("levers")
     equal = sub.add_parser("equal")
     equal.add_argument("--episodes", type=float, nargs="+", default=[150, 283])
+    equal.add_argument("--by-seed", type=float, default=None, metavar="EPISODES",
+                       help="also each lever's best at these episodes, seed by seed")
     args = parser.parse_args(argv)
     command = shlex.join(["python", "benchmarks/bench_live.py", *(sys.argv[1:] if argv is None else argv)])
     if args.what == "rate":
@@ -191,6 +209,9 @@ def main(argv=None) -> int:
         return 0
     if args.what == "equal":
         print_equal(args.episodes)
+        if args.by_seed is not None:
+            print()
+            print_equal_by_seed(args.by_seed)
         return 0
     from quadlib.course.experiments.live import paper_ga_reach, print_frontier, print_levers, print_tables, saved_runs
     if args.what == "levers":

@@ -8,6 +8,7 @@
     python benchmarks/bench_live.py table                     # the tables of benchmarks/README.md
     python benchmarks/bench_live.py paper-ga-reach            # how often the paper's GA reaches its Trot
     python benchmarks/bench_live.py levers                    # best reached at equal episodes, lever by lever
+    python benchmarks/bench_live.py equal --episodes 150 283  # issue 18's levers: median best at equal episodes
 
 Every run: the exact 3D world, frequency 0.12, |x| - |y| over 2500 steps, the paper's bounds,
 2 pool workers, stopping when the best first exceeds the Trot (``TROT_FITNESS``) or at the
@@ -67,7 +68,7 @@ def measure_rate(genomes: int = 30, workers: int = 2) -> dict:
             "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
 
 
-def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str) -> dict:
+def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str, workers: int = 2) -> dict:
     """One run of ``method`` until the Trot is passed or ``budget`` episodes are spent; saved under data/live/."""
     from quadlib.course.experiments.live import TROT_FITNESS
     from quadlib.evolution import WorldSpec, evolve
@@ -82,7 +83,7 @@ def run_one(method: str, seed: int, budget: int, options: dict, name: str, comma
         partial.write_text(json.dumps({"method": method, "seed": seed, "options": options, "command": command,
                                        "budget_episodes": budget, "history": rows}))
 
-    result = evolve(WorldSpec(), method=method, seed=seed, workers=2, episodes=budget, target=TROT_FITNESS,
+    result = evolve(WorldSpec(), method=method, seed=seed, workers=workers, episodes=budget, target=TROT_FITNESS,
                     method_options=options, stream=sys.stdout, report_every=100, callback=keep_partial)
     for row in result.history:  # small files: the best genome of the run is kept, not every row's
         row.pop("best_genome", None)
@@ -100,6 +101,74 @@ def quiet_rate() -> float:
     return json.loads(path.read_text())["evaluations_per_s"]
 
 
+LEVERS = {  # label -> file stem under data/live (seed N: STEM_seedN.json, or .partial.json while it runs)
+    "live-v1 (the first round's live: full space)": ("levers/live_v1", "live"),  # after the idle run: moved
+    "space mirror": "levers/space_mirror",
+    "space template": "levers/space_template",
+    "space template, population 20 (2 elites, 12 children, 6 immigrants)": "levers/template_population_20",
+    "space mirror, population 20 (2 elites, 12 children, 6 immigrants)": "levers/mirror_population_20",
+    "restarts after 3 stalled generations (stopped: no restart yet at 58 episodes)": "unfinished/restart_after_3",
+}
+
+
+def lever_histories(stems, seeds=range(1, 6)) -> dict:
+    """seed -> (history rows, finished?) of the runs saved as ``stems`` (one stem, or several: the first
+    that has files; a finished file before a partial one)."""
+    stems = (stems,) if isinstance(stems, str) else stems
+    stem = next((s for s in stems if list(OUT.glob(f"{s}_seed*.json"))), stems[-1])
+    found = {}
+    for seed in seeds:
+        for suffix, finished in ((".json", True), (".partial.json", False)):
+            path = OUT / f"{stem}_seed{seed}{suffix}"
+            if path.exists():
+                data = json.loads(path.read_text())
+                found[seed] = (data["history"], finished or data.get("stopped_by") is not None)
+                break
+    return found
+
+
+def best_at_episodes(rows, episodes: float, finished: bool):
+    """The best of the whole generations within ``episodes``; None if the run has not spent that much yet."""
+    spent = [r.get("episodes", r["evaluations"]) for r in rows]
+    if not finished and (not spent or spent[-1] < episodes):
+        return None
+    bests = [r["best_fitness"] for r, e in zip(rows, spent) if e <= episodes and r["best_fitness"] is not None]
+    return max(bests) if bests else None
+
+
+def print_equal(episodes=(150, 283), levers=None, stream=sys.stdout) -> None:
+    """Markdown: each lever's median best (range) at equal episodes over its seeds, and how many passed the Trot."""
+    from quadlib.evolution.methods import TROT_FITNESS
+
+    levers = LEVERS if levers is None else levers
+    head = " | ".join(f"best at {e:g} episodes ({e / quiet_rate():.0f} quiet s): median (range); passed" for e in episodes)
+    print(f"| lever | seeds | {head} |", file=stream)
+    print("| --- | ---: |" + " ---: |" * len(episodes), file=stream)
+    for label, stem in levers.items():
+        runs = lever_histories(stem)
+        cells = []
+        for e in episodes:
+            bests = [b for rows, done in runs.values() if (b := best_at_episodes(rows, e, done)) is not None]
+            if len(bests) < len(runs) or not bests:  # a median over the seeds that got there would flatter
+                cells.append(f"({len(bests)} of {len(runs)} runs got there)")
+                continue
+            cells.append(f"{np.median(bests):.2f} ({min(bests):.2f}-{max(bests):.2f}); "
+                         f"{sum(b >= TROT_FITNESS for b in bests)} of {len(bests)}")
+        print(f"| {label} | {len(runs)} | " + " | ".join(cells) + " |", file=stream)
+
+
+def print_equal_by_seed(episodes: float, levers=None, stream=sys.stdout) -> None:
+    """Markdown: each lever's best at ``episodes``, seed by seed (the seeds pair the levers: same first draws)."""
+    levers = LEVERS if levers is None else levers
+    print(f"| lever (best at {episodes:g} episodes) | seed 1 | seed 2 | seed 3 | seed 4 | seed 5 |", file=stream)
+    print("| --- |" + " ---: |" * 5, file=stream)
+    for label, stem in levers.items():
+        runs = lever_histories(stem)
+        cells = ["-" if seed not in runs or (b := best_at_episodes(runs[seed][0], episodes, runs[seed][1])) is None
+                 else f"{b:.2f}" for seed in range(1, 6)]
+        print(f"| {label} | " + " | ".join(cells) + " |", file=stream)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="what", required=True)
@@ -110,11 +179,17 @@ def main(argv=None) -> int:
     run.add_argument("--name", default=None, help="file stem under data/live (default: the method)")
     run.add_argument("--option", action="append", default=[], metavar="KEY=JSON",
                      help="a setting of the method (e.g. population=20)")
+    run.add_argument("--workers", type=int, default=2,
+                     help="pool workers (default 2; results at equal episodes do not depend on it, wall times do)")
     run.add_argument("--budget", type=float, default=None,
                      help="episodes (default: 300 s at the quiet rate); the levers use 566, 120 s")
     sub.add_parser("table")
     sub.add_parser("paper-ga-reach")
     sub.add_parser("levers")
+    equal = sub.add_parser("equal")
+    equal.add_argument("--episodes", type=float, nargs="+", default=[150, 283])
+    equal.add_argument("--by-seed", type=float, default=None, metavar="EPISODES",
+                       help="also each lever's best at these episodes, seed by seed")
     args = parser.parse_args(argv)
     command = shlex.join(["python", "benchmarks/bench_live.py", *(sys.argv[1:] if argv is None else argv)])
     if args.what == "rate":
@@ -127,10 +202,16 @@ def main(argv=None) -> int:
         budget = int(round(CAP_S * quiet_rate())) if args.budget is None else int(args.budget)
         options = {k: json.loads(v) for k, v in (o.split("=", 1) for o in args.option)}
         for seed in args.seeds:
-            data = run_one(args.method, seed, budget, options, args.name or args.method, command)
+            data = run_one(args.method, seed, budget, options, args.name or args.method, command, args.workers)
             reached = data.get("reached") or {}
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)
+        return 0
+    if args.what == "equal":
+        print_equal(args.episodes)
+        if args.by_seed is not None:
+            print()
+            print_equal_by_seed(args.by_seed)
         return 0
     from quadlib.course.experiments.live import paper_ga_reach, print_frontier, print_levers, print_tables, saved_runs
     if args.what == "levers":

@@ -112,10 +112,3 @@ def test_reproduce_refuses_an_out_folder_it_cannot_write(tmp_path, capsys):
     blocker.write_text("")
     assert main(["reproduce", "--out", str(blocker), "--no-gif"]) == 2
     assert "plain_file: is a file, not a folder (the --out folder)" in capsys.readouterr().err
-
-
-def test_reproduce_says_its_final_positions_are_the_originals_bit_for_bit(tmp_path, capsys):
-    assert main(["reproduce", "--out", str(tmp_path), "--no-gif"]) == 0
-    assert "all 4 final positions equal the original simulator's own, bit for bit" in capsys.readouterr().out
-    written = json.loads((tmp_path / "paper_gaits.json").read_text())
-    assert written["trot"]["final_position"][0] == -9.272925479395665

@@ -1,4 +1,8 @@
-"""The README's numbers are the ones a run prints: its reproduce table is pinned here."""
+"""The README's numbers are the ones a run prints: its reproduce table is pinned here.
+
+The table is the reference build's (the README says so): on a build whose floats differ the test is
+skipped, saying why (``reference_build``, tests/conftest.py; docs/platforms.md).
+"""
 
 import re
 from pathlib import Path
@@ -16,7 +20,7 @@ def _readme_table() -> str:
     return blocks[0]
 
 
-def test_the_readme_reproduce_table_is_what_reproduce_prints():
+def test_the_readme_reproduce_table_is_what_reproduce_prints(reference_build):
     with World3D() as world:
         rollouts = {name: world.rollout(name, sample_every=500) for name in PAPER_GAITS}
     assert _readme_table() == format_table(rollouts)

@@ -22,7 +22,7 @@ from quadlib.gait import (PAPER_GAITS, Gait, check_simulatable, gait_from_data, 
 from quadlib.io import read_json, write_json_atomic
 from quadlib.rollout import format_table
 from quadlib.worlds.spec import DEFAULT_STEPS, WorldSpec
-from quadlib.worlds.world3d import original_final_positions
+from quadlib.worlds.reference import compare_with_original, the_verdict
 
 REPLAYABLE_WORLDS = ("3d", "2d")
 GIF_FRAME_EVERY = 25  # steps between GIF frames (9.6 frames per simulated second)
@@ -34,6 +34,9 @@ def add_parsers(sub) -> None:
     rep.add_argument("--out", required=True, type=Path, help="folder for paper_gaits.json and the GIFs")
     rep.add_argument("--no-gif", action="store_true", help="skip the GIFs (faster)")
     rep.add_argument("--steps", type=steps_type, default=None, help=f"simulation steps (default {DEFAULT_STEPS})")
+    rep.add_argument("--strict", action="store_true",
+                     help="exit 1 unless all four final positions equal the original's floats (CI on the reference "
+                          "build); without it a different build prints which gaits differ and exits 0")
     rep.set_defaults(handler=cmd_reproduce)
 
     sim = sub.add_parser("simulate", help="run one gait: a paper gait's name, a gait file or an evolution result",
@@ -169,9 +172,17 @@ def _check_gif_path(path: Path) -> None:
 
 
 def cmd_reproduce(args) -> int:
+    """The four gaits: table, JSON, GIFs, then the verdict against the original's floats.
+
+    Exit status 0 whatever the verdict (a build whose floats differ still walks; the verdict says
+    which gaits differ, by how much and why); with ``--strict``, 1 unless all four are bit for bit.
+    """
+    steps = args.steps or DEFAULT_STEPS
+    if args.strict and steps != DEFAULT_STEPS:
+        raise CliError(f"--strict compares with the original's runs of {DEFAULT_STEPS} steps; drop --steps {steps}")
     out = out_folder(args.out)
     started = time.perf_counter()
-    spec = WorldSpec(world="3d", steps=args.steps or DEFAULT_STEPS)
+    spec = WorldSpec(world="3d", steps=steps)
     rollouts = {}
     for name in PAPER_GAITS:
         rollouts[name] = run_gait(load_gait(name), spec, gif=not args.no_gif)
@@ -182,27 +193,13 @@ def cmd_reproduce(args) -> int:
     print(format_table(rollouts))
     status = 0
     if spec.steps == DEFAULT_STEPS:
-        print(_against_the_original(rollouts))
-        status = 0 if _matches_the_original(rollouts) else 1
+        differences = compare_with_original({name: r.final_position for name, r in rollouts.items()})
+        print("\n" + the_verdict(differences, spec.steps))
+        if args.strict and not all(d.equal for d in differences):
+            status = 1
     print(f"wrote {out / 'paper_gaits.json'}"
           + ("" if args.no_gif else f" and {len(rollouts)} GIFs") + f" in {time.perf_counter() - started:.1f} s")
     return status
-
-
-def _matches_the_original(rollouts) -> bool:
-    reference = original_final_positions()
-    return all([float(v) for v in r.final_position] == reference[name] for name, r in rollouts.items())
-
-
-def _against_the_original(rollouts) -> str:
-    """One line: do the final positions equal the original simulator's own (equal floats)?"""
-    reference = original_final_positions()
-    differ = [name for name, r in rollouts.items() if [float(v) for v in r.final_position] != reference[name]]
-    if not differ:
-        return (f"\nall {len(rollouts)} final positions equal the original simulator's own, bit for bit "
-                "(data/reference_positions.json)")
-    return ("\nDIFFERENT from the original simulator's final positions: " + ", ".join(differ)
-            + " (data/reference_positions.json): this installation does not reproduce the paper's runs")
 
 
 def write_gif(rollout, path: Path) -> None:

@@ -119,3 +119,15 @@ def pytest_runtest_setup(item):
     """
     if signal.getsignal(signal.SIGINT) is not signal.default_int_handler:
         signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
+@pytest.fixture(scope="session")
+def reference_build():
+    """For a test that pins a number only the reference pybullet wheel produces (the original simulator's
+    final positions, the README's table, a saved run replaying to its saved fitness): it runs on the
+    reference wheel (a difference there is a bug: it fails) and on any build that reproduces the original's
+    floats, and is skipped, saying why, on a build whose floats differ (docs/platforms.md)."""
+    from quadlib.worlds.reference import expects_the_original, pybullet_build
+    if not expects_the_original():
+        pytest.skip(f"{pybullet_build()} does not reproduce the original simulator's floats (another build: the "
+                    "chaotic gaits part); this test pins the reference wheel's own numbers (docs/platforms.md)")

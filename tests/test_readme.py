@@ -1,7 +1,7 @@
 """The README's numbers are the ones a run prints: its reproduce table is pinned here.
 
 The table is the reference build's (the README says so): on a build whose floats differ the test is
-skipped, saying why (``reference_build``, tests/conftest.py; docs/platforms.md).
+skipped, saying why (the ``reference_build`` fixture, conftest.py; docs/platforms.md).
 """
 
 import re

@@ -109,8 +109,11 @@ def the_verdict(differences: list[GaitDifference], steps: int = EPISODE_STEPS) -
     if not differ:
         return (f"all {len(differences)} final positions equal the original simulator's own, bit for bit "
                 f"(data/reference_positions.json; {pybullet_build()})")
+    here = (f"here the reference wheel itself ({pybullet_build()}): so something else changed the floats, another "
+            "libm or CPU, or a change to quadlib's physics, URDF or target arithmetic" if is_the_reference_wheel()
+            else f"here {pybullet_build()}, the reference is PyPI's manylinux x86-64 wheel")
     lines = [f"DIFFERENT from the original simulator's final positions: {len(differ)} of {len(differences)} gaits "
-             f"(data/reference_positions.json; here {pybullet_build()}, the reference is PyPI's manylinux wheel):"]
+             f"(data/reference_positions.json; {here}):"]
     lines += ["  " + d.line() for d in differ]
     lines.append("this installation does not reproduce the paper's runs bit for bit. Why: " + WHY.format(steps=steps))
     return "\n".join(lines)

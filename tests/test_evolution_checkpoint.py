@@ -226,7 +226,7 @@ def test_every_shipped_run_loads(name):
     assert all("elapsed_s" in r for r in result.history)
 
 
-def test_the_shipped_reference_run_replays_to_its_best_fitness():
+def test_the_shipped_reference_run_replays_to_its_best_fitness(reference_build):
     result = load_result("paper_ga_trot_seed1")
     spec = WorldSpec.from_dict(result.config["world"])
     assert result.config["seed"] == 1 and result.config["ga"]["population"] == 30

@@ -159,7 +159,7 @@ def test_success_rate_of_a_method_with_no_saved_runs_says_which_are_saved():
         success_rate("nope")
 
 
-def test_a_saved_live_runs_best_fitness_is_what_quadlib_simulate_gives(capsys):
+def test_a_saved_live_runs_best_fitness_is_what_quadlib_simulate_gives(reference_build, capsys):
     import json
     from importlib import resources
     from quadlib.cli.main import main

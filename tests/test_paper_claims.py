@@ -20,14 +20,14 @@ def runs():
 
 
 @pytest.mark.parametrize("name", PAPER_GAITS)
-def test_final_position_is_the_originals_exactly(runs, name):
+def test_final_position_is_the_originals_exactly(reference_build, runs, name):
     """Equal floats, not a tolerance: the gaits are chaotic, so anything less is another trajectory."""
     expected = REFERENCE["gaits"][name]["final_position"]
     assert [float(v) for v in runs[name].final_position] == expected
 
 
 @pytest.mark.parametrize("name", PAPER_GAITS)
-def test_fitness_is_the_originals_exactly(runs, name):
+def test_fitness_is_the_originals_exactly(reference_build, runs, name):
     x, y, _ = runs[name].final_position
     assert abs_x_minus_abs_y(x, y) == REFERENCE["gaits"][name]["abs_x_minus_abs_y"]
 
@@ -38,9 +38,11 @@ def test_the_evaluation_fast_path_gives_the_same_bits_as_a_recorded_run(runs):
 
 
 def test_a_kept_world_gives_the_same_bits_whatever_ran_before():
+    with World3D() as fresh:  # this machine's Trot (the original's floats on the reference build)
+        expected = [float(v) for v in fresh.final_position("trot")]
     with World3D() as world:
         world.final_position("speed_boat", steps=900)
-        assert [float(v) for v in world.final_position("trot")] == REFERENCE["gaits"]["trot"]["final_position"]
+        assert [float(v) for v in world.final_position("trot")] == expected
 
 
 def _pitch(r):

@@ -130,7 +130,7 @@ def test_a_world_handed_in_is_left_open_by_close():
     GenerationReplay(fake_run(), world=world).close()
 
 
-def test_a_saved_run_replays_its_champion_at_its_saved_fitness():
+def test_a_saved_run_replays_its_champion_at_its_saved_fitness(reference_build):
     run = load_result("paper_ga_trot_seed1")
     replay = GenerationReplay(run)
     try:

@@ -7,7 +7,7 @@
 #
 # NOT RUN HERE: the machines this course is built on cannot reach conda-forge. The file is written from
 # the packages' published metadata (anaconda.org/conda-forge/pybullet/files, read 2026-12-17): pybullet 3.25,
-# conda-forge's build of bullet3's 3.25 release (PyPI's pybullet 3.2.7 is another build of the same project),
+# conda-forge's build of bullet3's 3.25 release (not the package PyPI calls pybullet 3.2.7),
 # build 5 of October 2025 for CPython 3.12 on osx-arm64 (py312h3a599b7_5), osx-64 (py312hd3a3666_5) and
 # win-64 (py312h3d6c809_5); 3.10 to 3.13 are published too.
 # The pins of environment.txt publish wheels for macOS and Windows on CPython 3.12 (checked with

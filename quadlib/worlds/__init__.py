@@ -7,6 +7,7 @@
 - ``cache``: this thread's worlds, kept for reuse (the one world cache).
 - ``perturbation``: ``Perturbation``, a world with body fields scaled and another ground friction.
 - ``toy``: instant pure-Python worlds for tests.
+- ``reference``: does this installation replay the original's final positions bit for bit (and if not, by how much)?
 - ``camera``: TinyRenderer frames of the 3D world.
 
 Every world has ``final_position(gait, steps) -> (x, y, z)`` and ``rollout(gait, ...) -> Rollout``.

@@ -13,6 +13,8 @@ check must compare against (docs/platforms.md).
 - ``reproduces_the_original()``: runs the four gaits once (cached per process), True if all four
   end at the reference's floats.
 - ``pybullet_build()``: the installed pybullet's version and wheel tag, for the verdict's "why".
+- ``is_the_reference_wheel()``: pybullet 3.2.7 from PyPI's manylinux x86-64 wheel.
+- ``the_verdict(differences)``: what ``quadlib reproduce`` prints after its table.
 - ``expects_the_original()``: where the original's floats must come out (the tests of the reference
   build's own numbers run only there): the reference wheel itself, where a difference is a bug, or
   any build that reproduces them.

@@ -339,19 +339,28 @@ def _text_problem(text, what: str) -> str | None:
     return None
 
 
+def _the_one_element(text, kind, name, shown):
+    """(element, None) when ``text`` is exactly one <kind name=NAME> (a link or a joint), else (None, the problem)."""
+    problem = _text_problem(text, kind)
+    if problem:
+        return None, problem
+    other = "joint" if kind == "link" else "link"
+    root = ET.fromstring(f"<robot>{text}</robot>")
+    found = root.findall(kind)
+    if [e.get("name") for e in found] != [name] or root.findall(other):
+        return None, (f"{kind}_urdf writes one {shown} and nothing else; yours has {kind}s "
+                      f"{[e.get('name') for e in found]} and {len(root.findall(other))} {other}s.")
+    return found[0], None
+
+
 def _link_body(fn):
     def body(report):
         for label, body_numbers, name, mass, length, radius, origin in _link_cases():
             text = fn(body_numbers, name, mass, length, radius, origin)
-            problem = _text_problem(text, "link")
+            link, problem = _the_one_element(text, "link", name, f"<link name=\"{name}\">")
             if problem:
                 return report.fail(f"{label}: {problem}")
-            root = ET.fromstring(f"<robot>{text}</robot>")
-            links = root.findall("link")
-            if [link.get("name") for link in links] != [name] or root.findall("joint"):
-                return report.fail(f"{label}: link_urdf writes one <link name=\"{name}\"> and nothing else; yours "
-                                   f"has links {[link.get('name') for link in links]} and "
-                                   f"{len(root.findall('joint'))} joints.")
+            links = [link]
             for path in ("contact/lateral_friction", "contact/inertia_scaling", "inertial/mass", "inertial/inertia",
                          "collision/geometry/capsule", "collision/origin"):
                 if links[0].find(path) is None:
@@ -417,15 +426,10 @@ def _joint_body(fn):
     def body(report):
         for label, name, parent, child, origin in _joint_cases():
             text = fn(name, parent, child, origin)
-            problem = _text_problem(text, "joint")
+            joint, problem = _the_one_element(text, "joint", name, f"<joint name=\"{name}\" ...>")
             if problem:
                 return report.fail(f"{label}: {problem}")
-            root = ET.fromstring(f"<robot>{text}</robot>")
-            joints = root.findall("joint")
-            if [j.get("name") for j in joints] != [name] or root.findall("link"):
-                return report.fail(f"{label}: joint_urdf writes one <joint name=\"{name}\" ...> and nothing else; "
-                                   f"yours has joints {[j.get('name') for j in joints]} and "
-                                   f"{len(root.findall('link'))} links.")
+            joints = [joint]
             for tag in ("parent", "child", "origin", "axis"):
                 if joints[0].find(tag) is None:
                     return report.fail(f"{label}: joint_urdf's joint needs a <{tag} .../> element.")

@@ -1,7 +1,8 @@
 """The notebooks as lessons: the measures every master keeps (words, time budget, blanks, maths, pictures).
 
 What a lesson needs, read from the committed masters (otter's format), as the course promises it:
-short prose (<= 3,000 words a notebook, no markdown cell over 200), a time budget (the objectives
+short prose (<= 3,000 words a notebook, no markdown cell over 200, counted strictly: maths, code
+and link targets too), a time budget (the objectives
 give the notebook's minutes, every section heading its own, and they add up), exercises as
 skeletons with small blanks, display equations where the formulas are used, at least one diagram
 from a file in the repo, a slider and a "Think! (with a neighbour)" prompt.
@@ -32,26 +33,18 @@ COURSE_EXERCISES = 25
 COURSE_BLANKS = 60
 THINK = "**Think! (with a neighbour)**"
 
-WORD = re.compile(r"[A-Za-z0-9][A-Za-z0-9'’-]*")
+WORD = re.compile(r"\w+")
 DISPLAY_MATH = re.compile(r"\$\$.+?\$\$", re.S)
 SECTION_MINUTES = re.compile(r"\((\d+)\s*min\)\s*$")
 ESTIMATED = re.compile(r"Estimated time:\s*(\d+)\s*minutes")
 FIGURE_LINK = re.compile(r"!\[[^\]]*\]\((figures/[^)\s]+)\)|<img[^>]+src=\"(figures/[^\"]+)\"")
 
 
-def prose(text: str) -> str:
-    """Markdown without what is not prose: maths, code, link targets, HTML tags."""
-    text = DISPLAY_MATH.sub(" ", text)
-    text = re.sub(r"\\begin\{(\w+\*?)\}.*?\\end\{\1\}", " ", text, flags=re.S)
-    text = re.sub(r"\$[^$\n]+\$", " ", text)
-    text = re.sub(r"```.*?```", " ", text, flags=re.S)
-    text = re.sub(r"`[^`]*`", " ", text)
-    text = re.sub(r"\]\([^)]*\)", "]", text)
-    return re.sub(r"<[^>]+>", " ", text)
-
-
 def word_count(text: str) -> int:
-    return len(WORD.findall(prose(text)))
+    """Words as a reader's tool counts them in a markdown cell's source: every run of letters,
+    digits and underscores, maths, inline code and link targets included. Stricter than counting
+    prose alone (``np.sin(t)`` is three words, a link adds its address), so no way of counting finds more."""
+    return len(WORD.findall(text))
 
 
 def blank_sizes(code: str) -> list[int]:
@@ -170,8 +163,10 @@ def test_a_blank_is_counted_as_otter_replaces_it():
     assert blank_sizes(code) == [1, 2]
 
 
-def test_words_leave_out_maths_code_and_links():
-    assert word_count("The $x_i$ target `np.sin(t)` is [here](https://example.org/a/b).\n$$y = a \\sin(b)$$") == 4
+def test_words_count_maths_code_and_links_too():
+    text = "The $x_i$ target `np.sin(t)` is [here](https://example.org/a).\n$$y = a \\sin(b)$$"
+    assert word_count(text) == 16
+    assert word_count("don't stop: 0.12 rad/step") == 6
 
 
 if __name__ == "__main__":

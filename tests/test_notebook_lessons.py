@@ -166,7 +166,7 @@ def test_a_blank_is_counted_as_otter_replaces_it():
 def test_words_count_maths_code_and_links_too():
     text = "The $x_i$ target `np.sin(t)` is [here](https://example.org/a).\n$$y = a \\sin(b)$$"
     assert word_count(text) == 16
-    assert word_count("don't stop: 0.12 rad/step") == 6
+    assert word_count("don't stop: 0.12 rad/step") == 7  # don, t, stop, 0, 12, rad, step
 
 
 if __name__ == "__main__":

@@ -63,6 +63,14 @@ def test_screened_out_genomes_cost_part_of_an_episode():
     assert screened.screened > 0 and screened.episodes == pytest.approx(8 - screened.screened * 150 / 500)
 
 
+def test_after_a_restart_the_next_batch_is_run_whole_as_the_first_is():
+    screened = ScreenedEvaluator(SerialEvaluator(SHORT_3D), SHORT_3D, check_step=350, keep_fraction=0.3)
+    screened.evaluate(genomes(6))
+    screened.restart()
+    values = screened.evaluate(genomes(6, seed=1))
+    assert screened.screened == 0 and np.isfinite(values).all()
+
+
 def test_a_genome_seen_before_is_answered_from_the_cache_without_a_simulation():
     screened = ScreenedEvaluator(SerialEvaluator(FLAT_2D), FLAT_2D)
     batch = genomes(3)

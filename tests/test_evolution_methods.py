@@ -5,7 +5,8 @@ import pytest
 
 from quadlib.bounds import GeneBounds
 from quadlib.errors import ConfigError
-from quadlib.evolution import CMAES, GAConfig, GeneticAlgorithm, RandomSearch, SerialEvaluator, WorldSpec, evolve
+from quadlib.evolution import (CMAES, GAConfig, GeneticAlgorithm, Limits, RandomSearch, SerialEvaluator, WorldSpec, drive,
+                               evolve)
 from quadlib.evolution.methods import EVOLVE_METHODS, OPTIMIZERS, method_optimizer, method_settings, optimizer_for
 from quadlib.evolution.run import plan_run
 from quadlib.evolution.spaces import SPACES, InSpace, get_space
@@ -86,8 +87,9 @@ def test_every_method_reports_the_best_it_ever_evaluated(method):
 
 
 # -- restarts --------------------------------------------------------------------------------------------
-def _stalling_ga(restart_after):
-    ga = GeneticAlgorithm(GAConfig.paper(0.12, population=8, elites=2, pairs=2), seed=1, restart_after=restart_after)
+def _stalling_ga(restart_after, restart_keep=None):
+    ga = GeneticAlgorithm(GAConfig.paper(0.12, population=8, elites=2, pairs=2), seed=1, restart_after=restart_after,
+                          restart_keep=restart_keep)
     for _ in range(4):  # the same fitness every generation: the best never improves after the first
         ga.ask()
         ga.tell(np.zeros(len(ga.ask())))
@@ -112,6 +114,43 @@ def test_a_restart_generation_keeps_the_elites_and_draws_everyone_else_at_random
     ga.rng.bit_generator.state = state
     assert np.array_equal(asked, PAPER.sample(ga.rng, 6))  # 8 - 2 elites, all random, no children
     assert ga.population[:2].tolist() == elites.tolist()
+
+
+def test_a_fresh_restart_draws_the_whole_population_at_random_as_the_first_generation():
+    ga = _stalling_ga(restart_after=3, restart_keep=0)
+    state = ga.rng.bit_generator.state
+    asked = ga.ask()
+    ga.rng.bit_generator.state = state
+    assert ga.restarting and np.array_equal(asked, PAPER.sample(ga.rng, 8))
+
+
+def test_after_a_fresh_restart_the_stall_is_judged_by_the_new_populations_own_best():
+    ga = GeneticAlgorithm(GAConfig.paper(0.12, population=8, elites=2, pairs=2), seed=1, restart_after=2,
+                          restart_keep=0)
+    for fitness in (5.0, 5.0, 5.0, 1.0, 2.0):  # generation 3 is the restart; generation 4 beats it, not 5.0
+        ga.ask()
+        ga.tell(np.full(len(ga.ask()), fitness))
+    assert [bool(r.get("restart")) for r in ga.history] == [False, False, False, True, False]
+    assert ga.stalled_for() == 0 and ga.best[1] == 5.0
+
+
+def test_a_restarts_batch_reaches_the_evaluator_unscreened():
+    class Recording(SerialEvaluator):
+        restarts = 0
+
+        def restart(self):
+            self.restarts += 1
+
+    evaluator = Recording(SPHERE)
+    ga = GeneticAlgorithm(GAConfig.paper(0.12, population=8, elites=2, pairs=2), seed=1, restart_after=1,
+                          restart_keep=0)
+    drive(ga, evaluator, Limits(generations=6), stream=None)
+    assert evaluator.restarts == sum(bool(r.get("restart")) for r in ga.history) > 0
+
+
+def test_restart_keep_must_leave_room_for_new_genomes():
+    with pytest.raises(ValueError, match="restart_keep must be a whole number from 0 to 29"):
+        GeneticAlgorithm(GAConfig(), restart_after=5, restart_keep=30)
 
 
 def test_without_restarts_the_ga_never_restarts():

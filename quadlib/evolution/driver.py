@@ -18,6 +18,9 @@ between generations (the one under way finishes). With an evaluation budget, a
 last batch that would go over it is cut: only its first genomes are evaluated,
 and they are not told (the optimiser's state stops at its last whole generation).
 
+An optimiser whose ``restarting`` is true after ``ask`` has started afresh (``GeneticAlgorithm``'s
+restarts): the driver then calls the evaluator's ``restart()``, if it has one.
+
 The driver adds ``elapsed_s`` to every row ``tell`` returns (the same dict as the
 optimiser's ``history[-1]``), calls ``after_tell(optimizer)`` (``evolve`` writes
 its checkpoint there) and reports progress (``progress``). An ``EvaluationError``
@@ -165,6 +168,8 @@ def drive(optimizer, evaluator, limits: Limits, *, label: str = "", seed=None, s
     while stopped_by is None:
         progress.start_generation()
         genomes = np.asarray(optimizer.ask(), dtype=float)
+        if getattr(optimizer, "restarting", False) and hasattr(evaluator, "restart"):
+            evaluator.restart()  # a screening evaluator judges the fresh genomes afresh
         if not len(genomes) and limits.generations is None and limits.time_s is None:
             raise ConfigError("the optimiser asks for no genomes, so the run would never end: "
                               "give it a limit of generations or time")

@@ -43,15 +43,24 @@ class GeneticAlgorithm:
     there is cumulative: the elites are not counted again).
     """
 
-    def __init__(self, config: GAConfig | None = None, seed=None, restart_after: int | None = None):
+    def __init__(self, config: GAConfig | None = None, seed=None, restart_after: int | None = None,
+                 restart_keep: int | None = None):
         """``restart_after`` (not the paper's; None: never): once the best has not improved for that
         many generations (counted from the last improvement or restart), the next generation is a
-        restart: the elites kept, everyone else a random immigrant (its history row has ``restart``)."""
+        restart: the ``restart_keep`` best kept (None: the config's elites; 0: a fresh start, as the
+        first generation), everyone else a random immigrant (its history row has ``restart``).
+        After a restart the stall is judged by the new population's own progress; the best ever
+        evaluated stays the run's best (``best``)."""
         if restart_after is not None and (isinstance(restart_after, bool) or not isinstance(restart_after, int)
                                           or restart_after < 1):
             raise ValueError(f"restart_after must be a whole number of generations >= 1 (or None), got {restart_after!r}")
+        population = (config if config is not None else GAConfig()).population
+        if restart_keep is not None and (isinstance(restart_keep, bool) or not isinstance(restart_keep, int)
+                                         or not 0 <= restart_keep < population):
+            raise ValueError(f"restart_keep must be a whole number from 0 to {population - 1} (or None), "
+                             f"got {restart_keep!r}")
         self.config = config if config is not None else GAConfig()
-        self.restart_after = restart_after
+        self.restart_after, self.restart_keep = restart_after, restart_keep
         self.rng = np.random.default_rng(seed)
         self.generation = 0
         self.population: np.ndarray | None = None
@@ -123,15 +132,21 @@ class GeneticAlgorithm:
         genomes = random_genomes(self.rng, self.config.bounds, n)
         return genomes, np.full(n, np.nan), np.ones(n, dtype=bool)
 
+    @property
+    def restarting(self) -> bool:
+        """Whether the genomes ``ask`` gives now are a restart's (a screening evaluator starts afresh)."""
+        return self._pending is not None and self._restarting
+
     def stalled_for(self) -> int:
-        """Generations since the best last improved, or since the last restart, whichever is later."""
+        """Generations since the best last improved, or since the last restart, whichever is later
+        (after a restart, "improved" means above the best since that restart)."""
         best, since = None, 0
         for i, row in enumerate(self.history):
-            better = row["best_fitness"] is not None and (best is None or row["best_fitness"] > best)
-            if better:
-                best = row["best_fitness"]
-            if better or row.get("restart"):
-                since = i
+            if row.get("restart"):
+                best, since = row["best_fitness"], i
+                continue
+            if row["best_fitness"] is not None and (best is None or row["best_fitness"] > best):
+                best, since = row["best_fitness"], i
         return len(self.history) - 1 - since
 
     def _next_generation(self):
@@ -140,6 +155,7 @@ class GeneticAlgorithm:
         self._restarting = self.restart_after is not None and self.stalled_for() >= self.restart_after
         if self._restarting:
             n_children = 0
+            n_elites = n_elites if self.restart_keep is None else self.restart_keep
         children = []
         if n_children:
             pairs = cfg.select_fn(rng, self.fitness, (n_children + 1) // 2)

@@ -51,7 +51,8 @@ class Method(NamedTuple):
     settings: dict
 
 
-GA_DEFAULTS = {"optimizer": "ga", "population": 30, "elites": 2, "pairs": 9, "space": "full", "restart_after": None}
+GA_DEFAULTS = {"optimizer": "ga", "population": 30, "elites": 2, "pairs": 9, "space": "full", "restart_after": None,
+               "restart_keep": None}
 SCREENED = {"check_step": 400, "keep_fraction": 0.3, "cache": True}
 # live-v1 (the first round's live): the paper's GA's shape (2 elites, 9 pairs, 10 random immigrants) with
 # Gaussian mutation, every rollout looked at after 400 of its 2500 steps and only the top 30% (by the
@@ -98,7 +99,8 @@ def method_settings(method: str, **changes) -> dict:
 def _ga(settings, bounds, seed, config=None):
     config = GAConfig(bounds=bounds, **{k: settings[k] for k in GA_FIELDS}) if config is None else \
         config.replace(bounds=bounds)
-    return GeneticAlgorithm(config, seed=seed, restart_after=settings.get("restart_after"))
+    return GeneticAlgorithm(config, seed=seed, restart_after=settings.get("restart_after"),
+                            restart_keep=settings.get("restart_keep"))
 
 
 def _cmaes(settings, bounds, seed, config=None):

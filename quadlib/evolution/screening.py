@@ -16,7 +16,8 @@ engine evaluator and evaluates genomes in ``spec``'s world:
   runs ``final_position``'s loop step for step). The threshold of a batch is the
   ``1 - keep_fraction`` quantile of the partial scores of the batch before
   (``-inf`` for the first batch: everyone runs the whole episode), so about
-  ``keep_fraction`` of a batch goes on. Why it is safe enough: on 80 random genomes in
+  ``keep_fraction`` of a batch goes on; after an optimiser's restart (``restart()``) the
+  next batch again runs whole. Why it is safe enough: on 80 random genomes in
   the exact world, keeping the top half by |x| - |y| after 400 of the 2300 control
   steps kept 9 of the final top 10, after 1200 steps 10 of 10 (measured when the
   issue was filed).
@@ -131,6 +132,11 @@ class ScreenedEvaluator:
         values = values[np.isfinite(values)]
         if self.check_step is not None and values.size:
             self.threshold = float(np.quantile(values, 1.0 - self.keep_fraction))
+
+    def restart(self) -> None:
+        """The optimiser starts afresh: its next batch is not screened (as the first batch is not), since
+        the batch before's partial scores say nothing about new random genomes. The cache is kept."""
+        self.threshold = -math.inf
 
     def close(self) -> None:
         if self._own:

@@ -215,6 +215,10 @@ class InSpace:
     def history(self) -> list:
         return self.inner.history
 
+    @property
+    def restarting(self) -> bool:
+        return getattr(self.inner, "restarting", False)
+
     def ask(self) -> np.ndarray:
         return self.space.to_genes(self.inner.ask(), self.frequency)
 

@@ -68,8 +68,10 @@ def measure_rate(genomes: int = 30, workers: int = 2) -> dict:
             "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
 
 
-def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str, workers: int = 2) -> dict:
-    """One run of ``method`` until the Trot is passed or ``budget`` episodes are spent; saved under data/live/."""
+def run_one(method: str, seed: int, budget: int, options: dict, name: str, command: str, workers: int = 2,
+            time_limit: float | None = None) -> dict:
+    """One run of ``method`` until the Trot is passed, ``budget`` episodes are spent or ``time_limit`` s of
+    wall time have passed (checked between generations); saved under data/live/."""
     from quadlib.course.experiments.live import TROT_FITNESS
     from quadlib.evolution import WorldSpec, evolve
 
@@ -84,11 +86,12 @@ def run_one(method: str, seed: int, budget: int, options: dict, name: str, comma
                                        "budget_episodes": budget, "history": rows}))
 
     result = evolve(WorldSpec(), method=method, seed=seed, workers=workers, episodes=budget, target=TROT_FITNESS,
+                    time_limit=time_limit,
                     method_options=options, stream=sys.stdout, report_every=100, callback=keep_partial)
     for row in result.history:  # small files: the best genome of the run is kept, not every row's
         row.pop("best_genome", None)
-    result.extras.update(command=command, budget_episodes=budget, quiet_rate=quiet_rate(), load_before=before,
-                         load_after=load())
+    result.extras.update(command=command, budget_episodes=budget, time_limit_s=time_limit, quiet_rate=quiet_rate(),
+                         load_before=before, load_after=load())
     result.save(path)
     partial.unlink(missing_ok=True)
     return result.to_dict()
@@ -183,6 +186,8 @@ def main(argv=None) -> int:
                      help="pool workers (default 2; results at equal episodes do not depend on it, wall times do)")
     run.add_argument("--budget", type=float, default=None,
                      help="episodes (default: 300 s at the quiet rate); the levers use 566, 120 s")
+    run.add_argument("--time-limit", type=float, default=None, metavar="S",
+                     help="also stop after S s of wall time (the goal's 180 s; measure it on an idle machine)")
     sub.add_parser("table")
     sub.add_parser("paper-ga-reach")
     sub.add_parser("levers")
@@ -202,7 +207,8 @@ def main(argv=None) -> int:
         budget = int(round(CAP_S * quiet_rate())) if args.budget is None else int(args.budget)
         options = {k: json.loads(v) for k, v in (o.split("=", 1) for o in args.option)}
         for seed in args.seeds:
-            data = run_one(args.method, seed, budget, options, args.name or args.method, command, args.workers)
+            data = run_one(args.method, seed, budget, options, args.name or args.method, command, args.workers,
+                           args.time_limit)
             reached = data.get("reached") or {}
             print(json.dumps({"seed": seed, "episodes": reached.get("episodes"), "elapsed_s": reached.get("elapsed_s"),
                               "best": data["best_fitness"]}), flush=True)

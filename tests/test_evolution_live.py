@@ -45,6 +45,42 @@ def test_a_check_step_outside_the_episode_is_refused(world):
         world.final_position_screened(genomes(1)[0], 500, 100, keep=lambda p: True)
 
 
+def test_a_rollout_that_goes_on_past_several_looks_ends_at_the_bits_of_the_full_one(world):
+    genome = genomes(1)[0]
+    position, ran = world.final_position_screened(genome, 500, [300, 380, 450], keep=lambda p: True)
+    assert ran == 500 and position.tolist() == world.final_position(genome, steps=500).tolist()
+
+
+def test_a_rollout_stopped_at_its_second_look_holds_the_first_steps_of_the_full_one(world):
+    genome, looks = genomes(1)[0], []
+    position, ran = world.final_position_screened(genome, 500, [300, 380], keep=lambda p: looks.append(p) or
+                                                  len(looks) < 2)
+    assert ran == 380 and position.tolist() == world.final_position(genome, steps=380).tolist()
+
+
+def test_looks_out_of_order_are_refused(world):
+    with pytest.raises(PhysicsError, match="increasing"):
+        world.final_position_screened(genomes(1)[0], 500, [380, 300], keep=lambda p: True)
+
+
+def test_successive_looks_screen_more_and_every_reported_fitness_is_still_the_full_episodes():
+    batch = genomes(10)
+    exact = SerialEvaluator(SHORT_3D).evaluate(batch)
+    halving = ScreenedEvaluator(SerialEvaluator(SHORT_3D), SHORT_3D, check_step=[300, 400], keep_fraction=[0.6, 0.5])
+    halving.evaluate(batch[:5])  # sets both looks' thresholds for the next batch
+    values = halving.evaluate(batch)
+    kept = np.isfinite(values)
+    assert 0 < kept.sum() < len(batch) and values[kept].tolist() == exact[kept].tolist()
+    assert halving.thresholds[1] > -math.inf
+
+
+def test_one_keep_fraction_per_look_or_one_for_all():
+    with pytest.raises(ConfigError, match="one share per check step"):
+        ScreenedEvaluator(SerialEvaluator(SHORT_3D), SHORT_3D, check_step=[300, 400], keep_fraction=[0.5, 0.5, 0.5])
+    assert ScreenedEvaluator(SerialEvaluator(SHORT_3D), SHORT_3D, check_step=[300, 400],
+                             keep_fraction=0.5).keep_fractions == [0.5, 0.5]
+
+
 def test_every_fitness_the_screened_evaluator_reports_is_the_full_episodes():
     batch = genomes(8)
     exact = SerialEvaluator(SHORT_3D).evaluate(batch)
@@ -92,6 +128,14 @@ def test_live_rows_count_simulations_episodes_and_screened_genomes():
     last = result.history[-1]
     assert {"episodes", "cache_hits", "screened"} <= set(last)
     assert last["episodes"] < last["evaluations"] and last["nonfinite"] == 0
+
+
+def test_live_with_successive_looks_reports_full_episode_fitness_only():
+    result = evolve(SHORT_3D, method="live", seed=2, generations=3, stream=None,
+                    method_options={"population": 8, "pairs": 3, "check_step": [300, 400], "keep_fraction": [0.5, 0.5]})
+    assert result.config["method_settings"]["check_step"] == [300, 400]
+    assert result.best_fitness == SerialEvaluator(SHORT_3D).evaluate(np.array([result.best_genome]))[0]
+    assert result.history[-1]["screened"] > 0
 
 
 def test_a_target_records_the_exact_evaluation_that_first_reached_it():

@@ -201,9 +201,16 @@ class MethodPlan:
         """The evaluator the optimiser sees: the cache and screening around ``evaluator``, else itself."""
         if not self.screened:
             return evaluator
-        check = self.settings["check_step"]
-        return ScreenedEvaluator(evaluator, spec, check_step=check if check is not None and check < spec.steps else None,
-                                 keep_fraction=self.settings["keep_fraction"], cache=self.settings["cache"])
+        check, keep = self.settings["check_step"], self.settings["keep_fraction"]
+        if check is not None:  # looks at or past a short episode's end are left out
+            checks, keeps = np.atleast_1d(check).tolist(), np.atleast_1d(keep).tolist()
+            keeps = keeps * len(checks) if len(keeps) == 1 else keeps
+            if len(keeps) == len(checks):  # (else the evaluator names the mismatch)
+                looks = [(c, f) for c, f in zip(checks, keeps) if c < spec.steps]
+                check, keep = ([c for c, _ in looks], [f for _, f in looks]) if looks else (None, keep)
+                if np.ndim(self.settings["check_step"]) == 0 and looks:
+                    check, keep = check[0], keep[0]
+        return ScreenedEvaluator(evaluator, spec, check_step=check, keep_fraction=keep, cache=self.settings["cache"])
 
 
 def plan_method(method: str | None, config: GAConfig | None = None, options: dict | None = None,

@@ -22,6 +22,11 @@ engine evaluator and evaluates genomes in ``spec``'s world:
   steps kept 9 of the final top 10, after 1200 steps 10 of 10 (measured when the
   issue was filed).
 
+- **Several looks** (``check_step=(400, 1000, 1600)``, successive halving): at each look
+  the rollout goes on only if its score is at least that look's threshold, the
+  ``1 - keep_fraction`` quantile of the scores there of the batch before's genomes that
+  reached it (``keep_fraction`` one share for all looks, or one per look).
+
 A world without ``final_position_screened`` (the 2D world, the toys) is always
 run to the end; only the cache applies there.
 
@@ -46,54 +51,81 @@ from quadlib.worlds.cache import cached_world
 from quadlib.worlds.spec import WorldSpec
 
 
-def screened_rollout(spec: WorldSpec, check_step, threshold: float, genome) -> tuple[float, int, float]:
-    """One genome in this thread's world: (fitness, or NaN if screened out; steps run; score at check_step).
+def screened_rollout(spec: WorldSpec, check_steps, thresholds, genome) -> tuple[float, int, list]:
+    """One genome in this thread's world: (fitness, or NaN if screened out; steps run; score at each
+    check step, NaN for the looks it did not reach).
 
-    ``check_step`` None (or a world that cannot look on the way) runs the whole episode
-    and gives NaN as the partial score.
+    ``check_steps`` None (or a world that cannot look on the way) runs the whole episode.
+    At the k-th look the rollout goes on only if its score is at least ``thresholds[k]``.
     """
     world = cached_world(spec)
     gait = Gait(np.asarray(genome, dtype=float))
     look = getattr(world, "final_position_screened", None)
-    if check_step is None or look is None:
-        return spec.score(world.final_position(gait, steps=spec.steps)), spec.steps, math.nan
+    if check_steps is None or look is None:
+        n = 0 if check_steps is None else len(check_steps)
+        return spec.score(world.final_position(gait, steps=spec.steps)), spec.steps, [math.nan] * n
     seen = []
 
     def keep(position) -> bool:
         seen.append(spec.score(position))
-        return seen[0] >= threshold  # NaN (a blown-up body) is never kept
+        return seen[-1] >= thresholds[len(seen) - 1]  # NaN (a blown-up body) is never kept
 
-    position, ran = look(gait, spec.steps, check_step, keep)
+    position, ran = look(gait, spec.steps, list(check_steps), keep)
     fitness = spec.score(position) if ran == spec.steps else math.nan
-    return fitness, ran, seen[0]
+    return fitness, ran, seen + [math.nan] * (len(check_steps) - len(seen))
 
 
 class ScreenedEvaluator:
     """Cache + screening around ``base`` (an engine ``Evaluator``, whose ``map`` runs the rollouts).
 
-    check_step: steps (settle included) after which a rollout is looked at; None: no screening.
-    keep_fraction: the share of a batch that should go on (the threshold is the
+    check_step: steps (settle included) after which a rollout is looked at, or increasing step
+        counts for several looks (successive halving); None: no screening.
+    keep_fraction: the share of a batch that should go on at each look, one for all or one per look
+        (the threshold is the
         batch before's ``1 - keep_fraction`` quantile of partial scores).
     cache: reuse earlier results of the same genome.
     own_base: ``close()`` closes ``base`` too.
     """
 
-    def __init__(self, base, spec: WorldSpec, check_step: int | None = None, keep_fraction: float = 0.5,
+    def __init__(self, base, spec: WorldSpec, check_step=None, keep_fraction=0.5,
                  cache: bool = True, own_base: bool = False):
-        if check_step is not None and not (isinstance(check_step, int) and 0 < check_step < spec.steps):
-            raise ConfigError(f"check_step must be a whole number of steps between 0 and {spec.steps}, "
-                              f"got {check_step!r}")
-        if not 0.0 < float(keep_fraction) <= 1.0:
+        checks = None if check_step is None else list(np.atleast_1d(check_step))
+        if checks is not None and not (checks and all(isinstance(c, (int, np.integer)) and not isinstance(c, bool)
+                                                      and 0 < c < spec.steps for c in checks)
+                                       and checks == sorted(set(checks))):
+            raise ConfigError(f"check_step must be a whole number of steps between 0 and {spec.steps}, or "
+                              f"increasing ones, got {check_step!r}")
+        fractions = [float(f) for f in np.atleast_1d(keep_fraction)]
+        if checks is not None and len(fractions) == 1:
+            fractions *= len(checks)
+        if checks is not None and len(fractions) != len(checks):
+            raise ConfigError(f"keep_fraction needs one share per check step ({len(checks)}), got {keep_fraction!r}")
+        if not all(0.0 < f <= 1.0 for f in fractions):
             raise ConfigError(f"keep_fraction must be in (0, 1], got {keep_fraction!r}")
         self.base, self.task = base, spec
-        self.check_step, self.keep_fraction, self.use_cache = check_step, float(keep_fraction), bool(cache)
+        self.check_steps = None if checks is None else [int(c) for c in checks]
+        self.keep_fractions, self.use_cache = fractions, bool(cache)
         self._own = own_base
-        self._cache: dict[bytes, tuple[float, float, bool]] = {}  # genome bytes -> (fitness, partial, screened out)
+        self._cache: dict[bytes, tuple] = {}  # genome bytes -> (fitness, partial scores, screened out)
         self._ran: dict[bytes, int] = {}  # steps run for the genomes of the batch under way
-        self.threshold = -math.inf
         self.evaluations = self.hits = self.screened = self.last_screened = 0
         self.episodes = 0.0
         self.costs: list[float] = []
+        self.restart()
+
+    @property
+    def check_step(self):
+        """The first check step (None: no screening)."""
+        return None if self.check_steps is None else self.check_steps[0]
+
+    @property
+    def keep_fraction(self) -> float:
+        return self.keep_fractions[0]
+
+    @property
+    def threshold(self) -> float:
+        """The first look's threshold for the next batch."""
+        return self.thresholds[0] if self.thresholds else -math.inf
 
     @property
     def spec(self) -> WorldSpec:
@@ -107,7 +139,7 @@ class ScreenedEvaluator:
         for key, genome in zip(keys, genomes):
             if key not in todo and not (self.use_cache and key in self._cache):
                 todo[key] = genome
-        task = partial(screened_rollout, self.spec, self.check_step, self.threshold)
+        task = partial(screened_rollout, self.spec, self.check_steps, list(self.thresholds))
         results = self.base.map(task, list(todo.values())) if todo else []
         fresh = {}
         for key, (fitness, ran, partial_score) in zip(todo, results):
@@ -128,15 +160,20 @@ class ScreenedEvaluator:
         return np.array([known[k][0] for k in keys], dtype=float)
 
     def _next_threshold(self, partials) -> None:
-        values = np.asarray(partials, dtype=float)
-        values = values[np.isfinite(values)]
-        if self.check_step is not None and values.size:
-            self.threshold = float(np.quantile(values, 1.0 - self.keep_fraction))
+        """Each look's threshold for the next batch: the ``1 - keep_fraction`` quantile of this batch's
+        scores at that look, over the genomes that reached it."""
+        if self.check_steps is None or not len(partials):
+            return
+        scores = np.asarray(partials, dtype=float).reshape(len(partials), -1)
+        for k, fraction in enumerate(self.keep_fractions):
+            values = scores[:, k][np.isfinite(scores[:, k])]
+            if values.size:
+                self.thresholds[k] = float(np.quantile(values, 1.0 - fraction))
 
     def restart(self) -> None:
         """The optimiser starts afresh: its next batch is not screened (as the first batch is not), since
         the batch before's partial scores say nothing about new random genomes. The cache is kept."""
-        self.threshold = -math.inf
+        self.thresholds = [-math.inf] * (0 if self.check_steps is None else len(self.check_steps))
 
     def close(self) -> None:
         if self._own:
@@ -149,6 +186,6 @@ class ScreenedEvaluator:
         self.close()
 
     def __repr__(self) -> str:
-        look = "no screening" if self.check_step is None else \
-            f"screened at step {self.check_step}, keeping {self.keep_fraction:g}"
+        look = "no screening" if self.check_steps is None else \
+            "screened " + ", ".join(f"at step {c} keeping {f:g}" for c, f in zip(self.check_steps, self.keep_fractions))
         return f"ScreenedEvaluator({look}, cache {'on' if self.use_cache else 'off'}, around {self.base!r})"

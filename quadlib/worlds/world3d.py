@@ -190,27 +190,32 @@ class World3D:
         self._drive(rows, gait.force)
         return self._torso()
 
-    def final_position_screened(self, gait, steps: int, check_step: int, keep) -> tuple[np.ndarray, int]:
-        """``final_position`` with one look on the way: at ``check_step`` (steps done, settle included)
-        ``keep(position)`` decides whether the run goes on to ``steps``.
+    def final_position_screened(self, gait, steps: int, check_step, keep) -> tuple[np.ndarray, int]:
+        """``final_position`` with looks on the way: at each of ``check_step`` (one step count or an
+        increasing sequence of them; steps done, settle included) ``keep(position)`` decides whether
+        the run goes on.
 
         Returns (the torso's (x, y, z) where the run stopped, m; the steps run). The steps are
-        ``final_position``'s, in two stretches (``_drive``), and reading the position changes
-        nothing, so a run that goes on ends at the same bits (tested); one that stops holds
-        exactly the first ``check_step`` steps of the full run.
+        ``final_position``'s, in stretches (``_drive``), and reading the position changes
+        nothing, so a run that goes on ends at the same bits (tested); one that stops at a look
+        holds exactly the first steps of the full run up to it.
         """
         gait = as_gait(gait)
         rows = self._control_rows(gait, steps)
-        look = int(check_step) - self.settle_steps
-        if not 0 < look < len(rows):
-            raise PhysicsError(f"check_step must lie after the settle ({self.settle_steps}) and before "
-                               f"steps ({steps}), got {check_step!r}")
+        checks = [int(c) for c in np.atleast_1d(check_step)]
+        looks = [c - self.settle_steps for c in checks]
+        if not looks or any(not 0 < look < len(rows) for look in looks) or looks != sorted(set(looks)):
+            raise PhysicsError(f"check_step must be one step count, or increasing ones, after the settle "
+                               f"({self.settle_steps}) and before steps ({steps}), got {check_step!r}")
         self._reset(visuals=False)
-        self._drive(rows[:look], gait.force)
-        position = self._torso()
-        if not keep(position):
-            return position, int(check_step)
-        self._drive(rows[look:], gait.force)
+        done = 0
+        for look, check in zip(looks, checks):
+            self._drive(rows[done:look], gait.force)
+            done = look
+            position = self._torso()
+            if not keep(position):
+                return position, check
+        self._drive(rows[done:], gait.force)
         return self._torso(), int(steps)
 
     def _drive(self, rows, force: float) -> None:

@@ -9,6 +9,7 @@
     python benchmarks/bench_live.py paper-ga-reach            # how often the paper's GA reaches its Trot
     python benchmarks/bench_live.py levers                    # best reached at equal episodes, lever by lever
     python benchmarks/bench_live.py equal --episodes 150 283  # issue 18's levers: median best at equal episodes
+    python benchmarks/bench_live.py equal --round 3 --episodes 300 600 1132  # round 3's levers, and episodes to pass
 
 Every run: the exact 3D world, frequency 0.12, |x| - |y| over 2500 steps, the paper's bounds,
 2 pool workers, stopping when the best first exceeds the Trot (``TROT_FITNESS``) or at the
@@ -21,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import shlex
 import sys
@@ -112,6 +114,12 @@ LEVERS = {  # label -> file stem under data/live (seed N: STEM_seedN.json, or .p
     "space mirror, population 20 (2 elites, 12 children, 6 immigrants)": "levers/mirror_population_20",
     "restarts after 3 stalled generations (stopped: no restart yet at 58 episodes)": "unfinished/restart_after_3",
 }
+ROUND3_LEVERS = {  # one change at a time on top of live-v2 (mirror space), seeds 1-5
+    "live-v2 (round 2's live: mirror space; its idle runs, budget 1132)": "idle/live_v2",
+    "fresh restarts after 10 stalled generations (budget 1440)": "levers/restart_fresh_10",
+    "successive halving: looks at 400, 1000, 1600 steps keeping 30%, 50%, 50% (budget 1132)":
+        "levers/halving_400_1000_1600",
+}
 
 
 def lever_histories(stems, seeds=range(1, 6)) -> dict:
@@ -172,6 +180,38 @@ def print_equal_by_seed(episodes: float, levers=None, stream=sys.stdout) -> None
         print(f"| {label} | " + " | ".join(cells) + " |", file=stream)
 
 
+def print_passes(levers, seeds=range(1, 6), within: float | None = None, stream=sys.stdout) -> None:
+    """Markdown: the episodes after which each lever's run first passed the Trot, seed by seed ("no" and
+    its best if it never did), how many passed within ``within`` episodes, and the median (a run that
+    did not pass counts as longer than any)."""
+    seeds = list(seeds)
+    print("| lever | " + " | ".join(f"seed {s}" for s in seeds) + f" | passed within {within:g} | median |",
+          file=stream)
+    print("| --- |" + " ---: |" * (len(seeds) + 2), file=stream)
+    for label, stems in levers.items():
+        stems = (stems,) if isinstance(stems, str) else stems
+        stem = next((s for s in stems if list(OUT.glob(f"{s}_seed*.json"))), stems[-1])
+        cells, spent = [], []
+        for seed in seeds:
+            path = OUT / f"{stem}_seed{seed}.json"
+            if not path.exists():
+                cells.append("-")
+                continue
+            data = json.loads(path.read_text())
+            reached = data.get("reached")
+            if reached:
+                cells.append(f"{reached['episodes']:.0f}")
+                spent.append(reached["episodes"])
+            else:
+                cells.append(f"no ({data['best_fitness']:.2f} at {data['history'][-1].get('episodes', 0):.0f})")
+                spent.append(math.inf)
+        passed = sum(e <= within for e in spent)
+        median = float(np.median(spent)) if len(spent) == len(seeds) else math.nan
+        print(f"| {label} | " + " | ".join(cells) + f" | {passed} of {len(spent)} | "
+              + ("-" if math.isnan(median) else "no pass" if math.isinf(median) else f"{median:.0f}") + " |",
+              file=stream)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="what", required=True)
@@ -195,6 +235,8 @@ def main(argv=None) -> int:
     equal.add_argument("--episodes", type=float, nargs="+", default=[150, 283])
     equal.add_argument("--by-seed", type=float, default=None, metavar="EPISODES",
                        help="also each lever's best at these episodes, seed by seed")
+    equal.add_argument("--round", type=int, default=2, choices=(2, 3),
+                       help="which round's levers (3: on top of live-v2, with the episodes to pass by seed)")
     args = parser.parse_args(argv)
     command = shlex.join(["python", "benchmarks/bench_live.py", *(sys.argv[1:] if argv is None else argv)])
     if args.what == "rate":
@@ -214,10 +256,14 @@ def main(argv=None) -> int:
                               "best": data["best_fitness"]}), flush=True)
         return 0
     if args.what == "equal":
-        print_equal(args.episodes)
+        levers = LEVERS if args.round == 2 else ROUND3_LEVERS
+        print_equal(args.episodes, levers)
         if args.by_seed is not None:
             print()
-            print_equal_by_seed(args.by_seed)
+            print_equal_by_seed(args.by_seed, levers)
+        if args.round == 3:
+            print()
+            print_passes(levers, within=max(args.episodes))
         return 0
     from quadlib.course.experiments.live import paper_ga_reach, print_frontier, print_levers, print_tables, saved_runs
     if args.what == "levers":

@@ -191,7 +191,10 @@ def test_planning_a_run_checks_its_arguments_before_anything_is_simulated():
     assert planned.method.settings["space"] == "mirror" and planned.method.screened
 
 
-def test_live_is_live_v1_in_the_mirror_space():
-    live, old = EVOLVE_METHODS["live"].settings, EVOLVE_METHODS["live-v1"].settings
-    assert live["space"] == "mirror" and old["space"] == "full"
-    assert {k: v for k, v in live.items() if k != "space"} == {k: v for k, v in old.items() if k != "space"}
+def test_live_is_live_v2_with_fresh_restarts_and_live_v2_is_live_v1_in_the_mirror_space():
+    live, v2, v1 = (EVOLVE_METHODS[m].settings for m in ("live", "live-v2", "live-v1"))
+    assert (live["restart_after"], live["restart_keep"]) == (10, 0) and v2["restart_after"] is None
+    assert {k: v for k, v in live.items() if not k.startswith("restart")} == \
+        {k: v for k, v in v2.items() if not k.startswith("restart")}
+    assert v2["space"] == "mirror" and v1["space"] == "full"
+    assert {k: v for k, v in v2.items() if k != "space"} == {k: v for k, v in v1.items() if k != "space"}

@@ -6,7 +6,7 @@
         --population 30 --generations 20 --seed 1 --workers 2 --out run.json \\
         [--checkpoint run.ckpt.json] [--resume] [--steps 2500] [--scheduler tcp://host:8786]
         [--mutation point|gaussian] [--mutation-rate P]
-        [--method paper-ga|gaussian-ga|cmaes|random|live|live-v1] [--space full|mirror|template]
+        [--method paper-ga|gaussian-ga|cmaes|random|live|live-v2|live-v1] [--space full|mirror|template]
         [--time-limit SECONDS] [--target FITNESS]
 
 ``--method`` picks the optimiser (``quadlib.evolution.methods.EVOLVE_METHODS``; ``paper-ga``,

@@ -10,7 +10,7 @@
 - ``driver``: ``drive(optimizer, evaluator, Limits(...))``, the one loop (generations, evaluations,
   time or a target fitness: whichever comes first) -> ``Run``.
 - ``methods``: the one registry of methods, ``EVOLVE_METHODS`` (settings as data: "paper-ga",
-  "gaussian-ga", "cmaes", "random", "live", "live-v1"), ``build_optimizer``; ``at_equal_evaluations``
+  "gaussian-ga", "cmaes", "random", "live", "live-v2", "live-v1"), ``build_optimizer``; ``at_equal_evaluations``
   compares the short names ``METHODS`` ("ga", "cma-es", "random").
 - ``spaces``: ``SPACES`` / ``get_space``, genome encodings (full, mirror, template) from the unit cube to 26 genes.
 - ``screening``: ``ScreenedEvaluator``, the fitness cache and screened rollouts of the ``live`` method.

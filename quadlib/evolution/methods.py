@@ -58,10 +58,14 @@ SCREENED = {"check_step": 400, "keep_fraction": 0.3, "cache": True}
 # Gaussian mutation, every rollout looked at after 400 of its 2500 steps and only the top 30% (by the
 # batch before) run to the end; measured one lever at a time in benchmarks/README.md ("Beat the Trot").
 LIVE_V1_SETTINGS = {**GA_DEFAULTS, "mutation": "gaussian", "mutation_rate": 0.1, **SCREENED}
-# live (issue 18): live-v1 searching the mirror space (14 numbers: the right legs copy the left ones, their
-# phases shifted by one shared number). At 200 episodes its best was above live-v1's on each of seeds 1-5
+# live-v2 (round 2's live, issue 18): live-v1 searching the mirror space (14 numbers: the right legs copy the left
+# ones, their phases shifted by one shared number). At 200 episodes its best was above live-v1's on each of seeds 1-5
 # (median 7.50 against 4.59; benchmarks/README.md, "Round 2").
-LIVE_SETTINGS = {**LIVE_V1_SETTINGS, "space": "mirror"}
+LIVE_V2_SETTINGS = {**LIVE_V1_SETTINGS, "space": "mirror"}
+# live (issue 18, round 3): live-v2 that starts afresh (a whole new random population, the best ever kept as the
+# run's best) once its best has not improved for 10 generations. Seeds 1-5 passed the Trot within 1440 episodes
+# (live-v2: 3 of 5 within 1132; benchmarks/README.md, "Round 3").
+LIVE_SETTINGS = {**LIVE_V2_SETTINGS, "restart_after": 10, "restart_keep": 0}
 EVOLVE_METHODS = {
     "paper-ga": Method("the paper's GA: population 30, 2 elites, 18 children, 10 immigrants, point mutation 1% "
                        "per child", {**GA_DEFAULTS, "mutation": "point", "mutation_rate": 0.01}),
@@ -72,10 +76,11 @@ EVOLVE_METHODS = {
     "random": Method("random search: 30 genomes a batch, uniform in the space searched",
                      {"optimizer": "random", "population": RANDOM_BATCH, "space": "full"}),
     "live": Method("the recommended method for a live run: the paper's GA (10 immigrants) with Gaussian mutation "
-                   "in the mirror space (right legs copy the left ones, phases shifted), a fitness cache, and "
-                   "rollouts screened at step 400 (only the top 30% go on; every reported fitness is the full "
-                   "2500-step one)", LIVE_SETTINGS),
-    "live-v1": Method("the first round's live method: live in the full space (kept to compare)", LIVE_V1_SETTINGS),
+                   "in the mirror space (right legs copy the left ones, phases shifted), a fitness cache, rollouts "
+                   "screened at step 400 (only the top 30% go on; every reported fitness is the full 2500-step one), "
+                   "and a fresh start after 10 generations without a better best", LIVE_SETTINGS),
+    "live-v2": Method("round 2's live method: live without restarts (kept to compare)", LIVE_V2_SETTINGS),
+    "live-v1": Method("the first round's live method: live-v2 in the full space (kept to compare)", LIVE_V1_SETTINGS),
 }
 ALIASES = {"ga": "paper-ga", "cma-es": "cmaes", "random": "random"}  # the short names of the comparisons
 METHODS = tuple(ALIASES)

@@ -62,7 +62,9 @@ def test_a_reached_target_stops_the_run_and_says_when(tmp_path):
 
 def test_a_time_limit_stops_the_run(tmp_path):
     status, data = evolve_cli(tmp_path, "--method", "gaussian-ga", "--population", "4", "--time-limit", "0.01")
-    assert status == 0 and len(data["history"]) == 1 and data["stopped_by"] == "time_s"
+    elapsed = [row["elapsed_s"] for row in data["history"]]
+    assert status == 0 and data["stopped_by"] == "time_s"
+    assert elapsed[-1] >= 0.01 and all(e <= 0.01 for e in elapsed[:-1])  # checked between generations (ms rounding)
     assert "--time-limit 0.01" in data["command"]
 
 

@@ -73,7 +73,7 @@ from quadlib.worlds._pymunk import StateReader
 from quadlib.worlds.episode import PLANE_FRICTION
 
 GROUND_FRICTION = PLANE_FRICTION  # pybullet's default for the plane (the paper never set it)
-GROUND_THICKNESS = 0.05  # m: the ground is a static capsule this thick, its top at y = 0
+GROUND_THICKNESS = 0.05  # m: the radius of the static capsule that is the ground (so it is 0.1 m thick), top at y = 0
 GROUND_HALF_LENGTH = 1000.0  # m either side of the origin
 SPAWN_HEIGHT = 0.5  # m, torso centre (the 3D world's spawn z)
 POSITION_GAIN = 0.1  # pybullet's default positionGain for POSITION_CONTROL

@@ -253,6 +253,7 @@ def test_the_race_table_counts_passes_within_the_budget_and_takes_the_median_ove
     assert row["episodes"] == (100, 300) and row["quiet_s"] == (20.0, 60.0) and row["within_180_quiet_s"] == 2
     assert race_row("m", [_race(100), _race(300), _race(None)])["median_quiet_s"] == 60.0
     assert row["within_180_wall_s"] == 0 and race_row("m", [_race(50), _race(61)])["within_180_wall_s"] == 1
+    assert row["time_limit_s"] is None
 
 
 def test_a_saved_run_that_is_the_start_of_a_race_is_that_race_and_not_one_more_run():
@@ -281,3 +282,10 @@ def test_the_frontier_is_the_best_reached_by_each_wall_time_over_the_seeds():
     out = io.StringIO()
     print_frontier({"m": [slow, fast]}, seconds=(60, 180), stream=out)
     assert out.getvalue().splitlines()[-1] == "| m | 2 | 5.00 (5.00-5.00) | 3.50 (2.00-5.00) |"
+
+
+def test_a_race_row_gives_the_time_limit_its_runs_had():
+    from quadlib.course.experiments.live import race_row
+    limited = _race(100)
+    limited.extras["time_limit_s"] = 180.0
+    assert race_row("m", [limited, _race(None)])["time_limit_s"] == 180.0

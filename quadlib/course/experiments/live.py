@@ -145,7 +145,8 @@ def _median(values) -> float:
 def race_row(method: str, runs: list[EvolutionResult]) -> dict:
     """One method's distribution: runs, passed, and (over the runs that passed) median and range of the
     wall seconds, episodes and quiet-equivalent seconds (episodes / the quiet rate); the load seen; the
-    shortest and longest run (wall s, whether it passed or ran out of budget)."""
+    shortest and longest run (wall s, whether it passed or ran out of budget); the budget in episodes and
+    the time limit (wall s, None if the runs had none), both from the first run."""
     passed = [r for r in runs if _passed(r)]
     wall = [r.extras["reached"]["elapsed_s"] for r in passed]
     episodes = [r.extras["reached"]["episodes"] for r in passed]
@@ -162,6 +163,7 @@ def race_row(method: str, runs: list[EvolutionResult]) -> dict:
             "median_best": _median([r.best_fitness for r in runs]),
             "best": (min(r.best_fitness for r in runs), max(r.best_fitness for r in runs)) if runs else None, "load": (min(loads), max(loads)) if loads else None,
             "budget_episodes": runs[0].extras.get("budget_episodes") if runs else None,
+            "time_limit_s": runs[0].extras.get("time_limit_s") if runs else None,  # wall s, or None: no limit
             "run_wall_s": (min(ran), max(ran)) if ran else None}
 
 

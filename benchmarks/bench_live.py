@@ -122,11 +122,16 @@ ROUND3_LEVERS = {  # one change at a time on top of live-v2 (mirror space), seed
 }
 
 
+def saved_stem(stems) -> str:
+    """The file stem a lever's runs are saved under: ``stems`` itself, or of several the first that has files."""
+    stems = (stems,) if isinstance(stems, str) else stems
+    return next((s for s in stems if list(OUT.glob(f"{s}_seed*.json"))), stems[-1])
+
+
 def lever_histories(stems, seeds=range(1, 6)) -> dict:
     """seed -> (history rows, finished?) of the runs saved as ``stems`` (one stem, or several: the first
     that has files; a finished file before a partial one)."""
-    stems = (stems,) if isinstance(stems, str) else stems
-    stem = next((s for s in stems if list(OUT.glob(f"{s}_seed*.json"))), stems[-1])
+    stem = saved_stem(stems)
     found = {}
     for seed in seeds:
         for suffix, finished in ((".json", True), (".partial.json", False)):
@@ -189,8 +194,7 @@ def print_passes(levers, seeds=range(1, 6), within: float | None = None, stream=
           file=stream)
     print("| --- |" + " ---: |" * (len(seeds) + 2), file=stream)
     for label, stems in levers.items():
-        stems = (stems,) if isinstance(stems, str) else stems
-        stem = next((s for s in stems if list(OUT.glob(f"{s}_seed*.json"))), stems[-1])
+        stem = saved_stem(stems)
         cells, spent = [], []
         for seed in seeds:
             path = OUT / f"{stem}_seed{seed}.json"

@@ -54,12 +54,12 @@ class GeneticAlgorithm:
         if restart_after is not None and (isinstance(restart_after, bool) or not isinstance(restart_after, int)
                                           or restart_after < 1):
             raise ValueError(f"restart_after must be a whole number of generations >= 1 (or None), got {restart_after!r}")
-        population = (config if config is not None else GAConfig()).population
+        self.config = config if config is not None else GAConfig()
+        population = self.config.population
         if restart_keep is not None and (isinstance(restart_keep, bool) or not isinstance(restart_keep, int)
                                          or not 0 <= restart_keep < population):
             raise ValueError(f"restart_keep must be a whole number from 0 to {population - 1} (or None), "
                              f"got {restart_keep!r}")
-        self.config = config if config is not None else GAConfig()
         self.restart_after, self.restart_keep = restart_after, restart_keep
         self.rng = np.random.default_rng(seed)
         self.generation = 0

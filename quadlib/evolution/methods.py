@@ -213,8 +213,6 @@ class MethodPlan:
             if len(keeps) == len(checks):  # (else the evaluator names the mismatch)
                 looks = [(c, f) for c, f in zip(checks, keeps) if c < spec.steps]
                 check, keep = ([c for c, _ in looks], [f for _, f in looks]) if looks else (None, keep)
-                if np.ndim(self.settings["check_step"]) == 0 and looks:
-                    check, keep = check[0], keep[0]
         return ScreenedEvaluator(evaluator, spec, check_step=check, keep_fraction=keep, cache=self.settings["cache"])
 
 

@@ -114,20 +114,6 @@ class ScreenedEvaluator:
         self.restart()
 
     @property
-    def check_step(self):
-        """The first check step (None: no screening)."""
-        return None if self.check_steps is None else self.check_steps[0]
-
-    @property
-    def keep_fraction(self) -> float:
-        return self.keep_fractions[0]
-
-    @property
-    def threshold(self) -> float:
-        """The first look's threshold for the next batch."""
-        return self.thresholds[0] if self.thresholds else -math.inf
-
-    @property
     def spec(self) -> WorldSpec:
         return self.task
 

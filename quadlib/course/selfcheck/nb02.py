@@ -433,19 +433,28 @@ def _bench_bodies(hip, thigh_length):
 PIVOT_CASES = [((0.0, 0.4), 0.1), ((0.25, 0.6), 0.13)]  # (hip m, thigh length m): the bench's, and one off-centre
 
 
+def _hip_and_knee(report, where: str, result, kind: str, joint_class):
+    """``result`` as a (hip, knee) pair of ``joint_class`` constraints, or None after reporting what it is instead."""
+    try:
+        pair = tuple(result)
+    except TypeError:
+        report.fail(f"{where} should return (hip_{kind}, knee_{kind}); got {type(result).__name__}.")
+        return None
+    if len(pair) != 2 or not all(isinstance(j, joint_class) for j in pair):
+        report.fail(f"{where} should return two pymunk.{joint_class.__name__} (hip first); got "
+                    f"{[type(j).__name__ for j in pair]}.")
+        return None
+    return pair
+
+
 def _pivots_case(report, fn, hip, thigh_length) -> bool:
     import pymunk
 
     torso, thigh, shin, knee = _bench_bodies(hip, thigh_length)
     where = f"leg_pivots(torso, thigh, shin, hip={hip}, knee={_point(knee)})"
-    result = fn(torso, thigh, shin, hip, knee)
-    try:
-        pivots = tuple(result)
-    except TypeError:
-        return report.fail(f"{where} should return (hip_pivot, knee_pivot); got {type(result).__name__}.")
-    if len(pivots) != 2 or not all(isinstance(p, pymunk.PivotJoint) for p in pivots):
-        return report.fail(f"{where} should return two pymunk.PivotJoint (hip first); got "
-                           f"{[type(p).__name__ for p in pivots]}.")
+    pivots = _hip_and_knee(report, where, fn(torso, thigh, shin, hip, knee), "pivot", pymunk.PivotJoint)
+    if pivots is None:
+        return False
     names = {id(torso): "torso", id(thigh): "thigh", id(shin): "shin"}
     for name, pivot, pair, at in (("hip", pivots[0], (torso, thigh), hip), ("knee", pivots[1], (thigh, shin), knee)):
         if {id(pivot.a), id(pivot.b)} != {id(b) for b in pair}:
@@ -471,14 +480,9 @@ def _motors_parts(report, fn) -> bool:
     import pymunk
 
     torso, thigh, shin, _ = _bench_bodies((0.0, 0.4), 0.1)
-    result = fn(torso, thigh, shin)
-    try:
-        motors = tuple(result)
-    except TypeError:
-        return report.fail(f"leg_motors should return (hip_motor, knee_motor); got {type(result).__name__}.")
-    if len(motors) != 2 or not all(isinstance(m, pymunk.GearJoint) for m in motors):
-        return report.fail(f"leg_motors should return two pymunk.GearJoint (hip first); got "
-                           f"{[type(m).__name__ for m in motors]}.")
+    motors = _hip_and_knee(report, "leg_motors", fn(torso, thigh, shin), "motor", pymunk.GearJoint)
+    if motors is None:
+        return False
     names = {id(torso): "torso", id(thigh): "thigh", id(shin): "shin"}
     for name, motor, (parent, child) in (("hip", motors[0], (torso, thigh)), ("knee", motors[1], (thigh, shin))):
         got = (names.get(id(motor.a), "another body"), names.get(id(motor.b), "another body"))
